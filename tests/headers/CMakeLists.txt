@@ -1,7 +1,7 @@
 # Checks mygl's public headers (GL/gl.h, GL/glu.h, GL/osmesa.h) against the
 # standard token values and prototypes found in the system's Mesa headers,
-# and that they parse as C11 and C++.  Exit code 77 means the system headers
-# are not installed, which CTest reports as skipped.
+# and that they parse as C11 and C++.  The system headers come with the project's
+# dependencies (scripts/install-deps.sh); without them the test fails.
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 
 add_test(NAME header_values
