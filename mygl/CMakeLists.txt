@@ -11,7 +11,7 @@ function(mygl_configure_library tgt)
     PUBLIC  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_compile_definitions(${tgt} PRIVATE MYGL_BUILDING_LIBRARY=1 _GNU_SOURCE)
-  target_compile_options(${tgt} PRIVATE -Wshadow -Wstrict-prototypes -Wmissing-prototypes -Wno-unused-parameter)
+  target_compile_options(${tgt} PRIVATE -Wshadow -Wmissing-prototypes -Wno-unused-parameter)
   set_target_properties(${tgt} PROPERTIES
     C_VISIBILITY_PRESET hidden
     VISIBILITY_INLINES_HIDDEN ON

@@ -1,0 +1,76 @@
+/* context.c — creating a context with OSMesa's default state, and destroying it. */
+#include "context/context.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+static void init_stack(struct matrix_stack *s, int max_depth)
+{
+    s->depth = 0;
+    s->max_depth = max_depth;
+    matrix_init(&s->stack[0]);
+}
+
+static void init_transform(struct transform_state *t)
+{
+    t->matrix_mode = GL_MODELVIEW;
+    init_stack(&t->modelview, MYGL_MAX_MODELVIEW_STACK_DEPTH);
+    init_stack(&t->projection, MYGL_MAX_PROJECTION_STACK_DEPTH);
+    for (int i = 0; i < MYGL_MAX_TEXTURE_UNITS; i++)
+        init_stack(&t->texture[i], MYGL_MAX_TEXTURE_STACK_DEPTH);
+    matrix_init(&t->mvp);
+    t->mvp_dirty = true;
+    t->depth_range[0] = 0.0;
+    t->depth_range[1] = 1.0;
+}
+
+static void init_pixel_store(struct pixel_store *p)
+{
+    memset(p, 0, sizeof(*p));
+    p->alignment = 4;
+}
+
+struct gl_context *context_create(void)
+{
+    struct gl_context *ctx = calloc(1, sizeof(*ctx));
+    if (!ctx)
+        return NULL;
+    ctx->error = GL_NO_ERROR;
+    init_transform(&ctx->transform);
+
+    ctx->polygon.shade_model = GL_SMOOTH;
+    ctx->polygon.provoking_vertex = GL_LAST_VERTEX_CONVENTION;
+    ctx->polygon.cull_face = GL_BACK;
+    ctx->polygon.front_face = GL_CCW;
+
+    ctx->fragment.depth_func = GL_LESS;
+    ctx->fragment.depth_mask = true;
+    ctx->fragment.dither = true;
+    ctx->fragment.clamp_fragment_color = GL_FIXED_ONLY;
+    ctx->fragment.clamp_vertex_color = GL_TRUE;
+    ctx->fragment.clamp_read_color = GL_FIXED_ONLY;
+
+    ctx->clear.depth = 1.0;
+
+    init_pixel_store(&ctx->pack);
+    init_pixel_store(&ctx->unpack);
+
+    const GLfloat white[4] = { 1, 1, 1, 1 };
+    memcpy(ctx->current.color, white, sizeof(white));
+    ctx->current.normal[2] = 1.0f;
+    ctx->current.texcoord[3] = 1.0f;
+
+    immediate_init(&ctx->immediate);
+    ctx->osmesa.y_up = true;
+    return ctx;
+}
+
+void context_destroy(struct gl_context *ctx)
+{
+    if (!ctx)
+        return;
+    immediate_free(&ctx->immediate);
+    framebuffer_free(&ctx->fb);
+    free(ctx->osmesa.depth_copy);
+    free(ctx);
+}

@@ -1,0 +1,140 @@
+/*
+ * context.h — the GL context: every piece of state, grouped by pipeline stage.  Internal functions
+ * take the context as their first parameter; only the public gl* wrappers look up the current one
+ * (context_current(), per thread).
+ */
+#ifndef MYGL_CONTEXT_H
+#define MYGL_CONTEXT_H
+
+#include <GL/gl.h>
+#include <GL/osmesa.h>
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "config.h"
+#include "state/matrix.h"
+#include "framebuffer/framebuffer.h"
+#include "vertex/vertex.h"
+
+/* One matrix stack (modelview, projection, or one texture unit's). */
+struct matrix_stack {
+    struct gl_matrix stack[MYGL_MAX_MODELVIEW_STACK_DEPTH];
+    int depth;       /* index of the top; GL's *_STACK_DEPTH is depth + 1 */
+    int max_depth;   /* GL_MAX_*_STACK_DEPTH */
+    GLenum dirty_state; /* which derived state a change invalidates */
+};
+
+static inline struct gl_matrix *stack_top(struct matrix_stack *s) { return &s->stack[s->depth]; }
+
+/* Transform and viewport state. */
+struct transform_state {
+    GLenum matrix_mode;
+    int active_texture;            /* glActiveTexture unit index: selects the texture stack */
+    struct matrix_stack modelview;
+    struct matrix_stack projection;
+    struct matrix_stack texture[MYGL_MAX_TEXTURE_UNITS];
+    struct gl_matrix mvp;          /* projection x modelview, rebuilt when either changes */
+    bool mvp_dirty;
+    GLint viewport[4];             /* x, y, width, height */
+    GLdouble depth_range[2];       /* near, far */
+};
+
+/* Rasterisation state for polygons. */
+struct polygon_state {
+    GLenum shade_model;            /* GL_SMOOTH or GL_FLAT */
+    GLenum provoking_vertex;       /* GL_LAST_VERTEX_CONVENTION by default */
+    bool cull_enabled;
+    GLenum cull_face;              /* GL_BACK by default */
+    GLenum front_face;             /* GL_CCW by default */
+};
+
+/* Per-fragment state. */
+struct fragment_state {
+    bool depth_test;
+    GLenum depth_func;
+    bool depth_mask;
+    bool dither;                   /* accepted and ignored, as llvmpipe ignores it */
+    GLenum clamp_fragment_color;   /* glClampColor: GL_FIXED_ONLY by default */
+    GLenum clamp_vertex_color;     /* GL_TRUE by default */
+    GLenum clamp_read_color;       /* GL_FIXED_ONLY by default */
+};
+
+/* Values used by glClear. */
+struct clear_state {
+    GLfloat color[4];
+    GLdouble depth;
+};
+
+/* glPixelStore state. */
+struct pixel_store {
+    GLint alignment;
+    GLint row_length;
+    GLint skip_pixels;
+    GLint skip_rows;
+    GLint image_height;
+    GLint skip_images;
+    GLboolean swap_bytes;
+    GLboolean lsb_first;
+};
+
+/* What the OSMesa API bound the context to. */
+struct osmesa_binding {
+    GLenum format;                 /* OSMESA_RGBA, ... as created */
+    GLint depth_bits, stencil_bits, accum_bits;  /* as allocated (after OSMesa's mapping) */
+    void *buffer;                  /* the user's colour buffer, or NULL before MakeCurrent */
+    GLenum type;
+    GLint width, height;
+    GLint row_length;              /* OSMESA_ROW_LENGTH, 0 means width */
+    bool y_up;                     /* OSMESA_Y_UP */
+    bool made_current_once;        /* the viewport is set only at the first MakeCurrent */
+    void *depth_copy;              /* OSMesaGetDepthBuffer's private copy, bottom row first */
+    struct osmesa_context *handle; /* the OSMesaContext that owns this GL context */
+};
+
+struct gl_context {
+    GLenum error;                  /* the first unread error (sticky) */
+    struct osmesa_binding osmesa;
+    struct framebuffer fb;
+    bool fb_needs_flush;           /* drawn or cleared since the last copy to the user buffer */
+
+    struct transform_state transform;
+    struct polygon_state polygon;
+    struct fragment_state fragment;
+    struct clear_state clear;
+    struct pixel_store pack, unpack;
+    struct current_attribs current;   /* glColor, glNormal, glTexCoord... */
+    struct immediate immediate;       /* glBegin/glEnd vertices waiting to be drawn */
+};
+
+/* The thread's current context (NULL if none). */
+struct gl_context *context_current(void);
+void context_set_current(struct gl_context *ctx);
+
+struct gl_context *context_create(void);
+void context_destroy(struct gl_context *ctx);
+
+/* Record an error; only the first one is kept until glGetError reads it. */
+void gl_error(struct gl_context *ctx, GLenum error);
+
+/* Called by every command that is not allowed between glBegin and glEnd: raises
+ * GL_INVALID_OPERATION and returns false inside Begin/End. */
+bool context_outside_begin_end(struct gl_context *ctx);
+
+/* Draw the vertices still waiting in the immediate buffer, so that they see the state they were
+ * given under.  Every command that changes state calls it just before the change (and, like Mesa,
+ * not when the call turns out to change nothing: that keeps glBegin/glEnd blocks merged). */
+#define FLUSH_VERTICES(ctx) immediate_flush(ctx)
+
+/* Public entry point prologue: fetch the current context or return. */
+#define GET_CONTEXT(ctx) \
+    struct gl_context *ctx = context_current(); \
+    if (!ctx) return
+#define GET_CONTEXT_OR(ctx, value) \
+    struct gl_context *ctx = context_current(); \
+    if (!ctx) return (value)
+/* ...and additionally refuse inside glBegin/glEnd. */
+#define GET_CONTEXT_OUTSIDE_BEGIN_END(ctx) \
+    GET_CONTEXT(ctx); \
+    if (!context_outside_begin_end(ctx)) return
+
+#endif

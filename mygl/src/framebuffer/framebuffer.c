@@ -1,0 +1,33 @@
+/* framebuffer.c — allocation of mygl's colour, depth and stencil buffers. */
+#include "framebuffer/framebuffer.h"
+
+#include <stdlib.h>
+
+void framebuffer_free(struct framebuffer *fb)
+{
+    free(fb->color);
+    free(fb->depth);
+    free(fb->stencil);
+    fb->color = NULL;
+    fb->depth = NULL;
+    fb->stencil = NULL;
+    fb->width = fb->height = 0;
+}
+
+bool framebuffer_resize(struct framebuffer *fb, int width, int height, int depth_bits, int stencil_bits)
+{
+    framebuffer_free(fb);
+    const size_t n = (size_t)width * (size_t)height;
+    fb->color = calloc(n, 4);
+    fb->depth = depth_bits ? calloc(n, sizeof(uint32_t)) : NULL;
+    fb->stencil = stencil_bits ? calloc(n, 1) : NULL;
+    if (!fb->color || (depth_bits && !fb->depth) || (stencil_bits && !fb->stencil)) {
+        framebuffer_free(fb);
+        return false;
+    }
+    fb->width = width;
+    fb->height = height;
+    fb->depth_bits = depth_bits;
+    fb->stencil_bits = stencil_bits;
+    return true;
+}

@@ -1,0 +1,142 @@
+/*
+ * read_pixels.c — glReadPixels of the colour buffer, laid out by the GL_PACK_* state (alignment, row
+ * length, skip pixels and rows).  Rows are returned bottom first; the source is mygl's top-down
+ * buffer, so GL row y is buffer row height-1-y.  Pixels outside the framebuffer are left untouched.
+ */
+#include "context/context.h"
+
+#include <string.h>
+
+static int format_components(GLenum format)
+{
+    switch (format) {
+    case GL_RED: case GL_GREEN: case GL_BLUE: case GL_ALPHA: case GL_LUMINANCE: return 1;
+    case GL_LUMINANCE_ALPHA: return 2;
+    case GL_RGB: case GL_BGR: return 3;
+    case GL_RGBA: case GL_BGRA: return 4;
+    default: return 0;
+    }
+}
+
+static int type_size(GLenum type)
+{
+    switch (type) {
+    case GL_UNSIGNED_BYTE: return 1;
+    case GL_FLOAT: return 4;
+    default: return 0;
+    }
+}
+
+/* The channels of `format`, as indices into an RGBA pixel (4 = luminance R+G+B). */
+static void format_channels(GLenum format, int ch[4])
+{
+    switch (format) {
+    case GL_RED:             ch[0] = 0; break;
+    case GL_GREEN:           ch[0] = 1; break;
+    case GL_BLUE:            ch[0] = 2; break;
+    case GL_ALPHA:           ch[0] = 3; break;
+    case GL_LUMINANCE:       ch[0] = 4; break;
+    case GL_LUMINANCE_ALPHA: ch[0] = 4; ch[1] = 3; break;
+    case GL_RGB:             ch[0] = 0; ch[1] = 1; ch[2] = 2; break;
+    case GL_BGR:             ch[0] = 2; ch[1] = 1; ch[2] = 0; break;
+    case GL_RGBA:            ch[0] = 0; ch[1] = 1; ch[2] = 2; ch[3] = 3; break;
+    case GL_BGRA:            ch[0] = 2; ch[1] = 1; ch[2] = 0; ch[3] = 3; break;
+    default: break;
+    }
+}
+
+static bool is_pixel_format(GLenum format)
+{
+    switch (format) {
+    case GL_COLOR_INDEX: case GL_STENCIL_INDEX: case GL_DEPTH_COMPONENT:
+    case GL_RED: case GL_GREEN: case GL_BLUE: case GL_ALPHA: case GL_RGB: case GL_RGBA:
+    case GL_LUMINANCE: case GL_LUMINANCE_ALPHA: case GL_BGR: case GL_BGRA:
+        return true;
+    default:
+        return false;
+    }
+}
+
+static bool is_pixel_type(GLenum type)
+{
+    switch (type) {
+    case GL_BITMAP: case GL_BYTE: case GL_UNSIGNED_BYTE: case GL_SHORT: case GL_UNSIGNED_SHORT:
+    case GL_INT: case GL_UNSIGNED_INT: case GL_FLOAT:
+    case GL_UNSIGNED_BYTE_3_3_2: case GL_UNSIGNED_BYTE_2_3_3_REV:
+    case GL_UNSIGNED_SHORT_5_6_5: case GL_UNSIGNED_SHORT_5_6_5_REV:
+    case GL_UNSIGNED_SHORT_4_4_4_4: case GL_UNSIGNED_SHORT_4_4_4_4_REV:
+    case GL_UNSIGNED_SHORT_5_5_5_1: case GL_UNSIGNED_SHORT_1_5_5_5_REV:
+    case GL_UNSIGNED_INT_8_8_8_8: case GL_UNSIGNED_INT_8_8_8_8_REV:
+    case GL_UNSIGNED_INT_10_10_10_2: case GL_UNSIGNED_INT_2_10_10_10_REV:
+        return true;
+    default:
+        return false;
+    }
+}
+
+GLAPI void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format,
+                                   GLenum type, GLvoid *pixels)
+{
+    GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    if (width < 0 || height < 0) {
+        gl_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    if (!is_pixel_format(format) || !is_pixel_type(type)) {
+        gl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    const int comps = format_components(format);
+    const int size = type_size(type);
+    if (comps == 0 || size == 0) {
+        /* Depth, stencil, index and packed-type reads come with the pixel-path work. */
+        gl_error(ctx, GL_INVALID_OPERATION);
+        return;
+    }
+    FLUSH_VERTICES(ctx);
+    if (!pixels || !ctx->fb.color)
+        return;
+
+    const struct pixel_store *pk = &ctx->pack;
+    const size_t row_pixels = (size_t)(pk->row_length > 0 ? pk->row_length : width);
+    const size_t bpp = (size_t)comps * (size_t)size;
+    size_t stride = row_pixels * bpp;
+    if ((size_t)size < (size_t)pk->alignment)
+        stride = (stride + (size_t)pk->alignment - 1) / (size_t)pk->alignment * (size_t)pk->alignment;
+    unsigned char *base = (unsigned char *)pixels + (size_t)pk->skip_rows * stride + (size_t)pk->skip_pixels * bpp;
+
+    int ch[4];
+    format_channels(format, ch);
+    const struct framebuffer *fb = &ctx->fb;
+    for (int j = 0; j < height; j++) {
+        const int gy = y + j;
+        if (gy < 0 || gy >= fb->height)
+            continue;
+        const unsigned char *src_row = fb->color + (size_t)(fb->height - 1 - gy) * fb->width * 4;
+        unsigned char *dst_row = base + (size_t)j * stride;
+        for (int i = 0; i < width; i++) {
+            const int gx = x + i;
+            if (gx < 0 || gx >= fb->width)
+                continue;
+            const unsigned char *px = src_row + (size_t)gx * 4;
+            unsigned char *dst = dst_row + (size_t)i * bpp;
+            for (int c = 0; c < comps; c++) {
+                const bool lum = ch[c] == 4;
+                if (type == GL_UNSIGNED_BYTE) {
+                    const int v = lum ? px[0] + px[1] + px[2] : px[ch[c]];
+                    dst[c] = (unsigned char)(v > 255 ? 255 : v);
+                } else {
+                    float v;
+                    if (lum) {
+                        v = (float)px[0] * (1.0f / 255.0f) + (float)px[1] * (1.0f / 255.0f) +
+                            (float)px[2] * (1.0f / 255.0f);
+                        if (v > 1.0f) v = 1.0f;
+                    } else {
+                        v = (float)px[ch[c]] * (1.0f / 255.0f);
+                    }
+                    memcpy(dst + (size_t)c * 4, &v, 4);
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,168 @@
+/*
+ * triangle.c — triangle setup and coverage, bit-exact with llvmpipe (lp_setup_tri.c, lp_rast_tri,
+ * lp_state_setup.c; llvmpipe-facts §3-§4).
+ *
+ * Coverage is computed in fixed point: each vertex snaps to 1/256 pixel with round-to-nearest-even,
+ * the signed area decides facing and culling, and a pixel (X, Y) (integer indices, y-down) is inside
+ * when all three edge functions E = c - dcdx*(256X) + dcdy*(256Y) are > 0, c carrying the fill-rule
+ * bias.  Because each E is linear in X, the covered run of a row is found exactly with integer
+ * division instead of testing pixel by pixel.
+ *
+ * Attributes use the unsnapped float positions of the same (possibly swapped) vertices.
+ */
+#include "rasterize/triangle.h"
+#include "context/context.h"
+#include "fragment/fragment.h"
+
+#include <math.h>
+#include <stdint.h>
+
+struct edge {
+    int64_t c, dcdx, dcdy;   /* dcdx and dcdy already scaled by 256 */
+};
+
+/* Snap a window coordinate: (v - 0.5) * 256 rounded to nearest even (cvtps2dq). */
+static bool snap(float v, int64_t *out)
+{
+    const float t = (v - 0.5f) * 256.0f;
+    if (!(fabsf(t) < 1073741824.0f))   /* beyond llvmpipe's fixed-point range, or NaN */
+        return false;
+    *out = (int64_t)lrintf(t);
+    return true;
+}
+
+static int64_t floor_div(int64_t a, int64_t b)   /* b > 0 */
+{
+    int64_t q = a / b;
+    if ((a % b != 0) && (a < 0))
+        q--;
+    return q;
+}
+
+/* Narrow [*lo, *hi] to the pixels X of row Y for which the edge function is positive. */
+static void edge_span(const struct edge *e, int64_t y, int64_t *lo, int64_t *hi)
+{
+    const int64_t k = e->c + e->dcdy * y;     /* E(X) = k - dcdx*X */
+    if (e->dcdx > 0) {
+        const int64_t xmax = floor_div(k - 1, e->dcdx);          /* k - dcdx*X >= 1 */
+        if (xmax < *hi) *hi = xmax;
+    } else if (e->dcdx < 0) {
+        const int64_t xmin = floor_div(-k, -e->dcdx) + 1;        /* k + |dcdx|*X > 0 */
+        if (xmin > *lo) *lo = xmin;
+    } else if (k <= 0) {
+        *lo = 1;
+        *hi = 0;
+    }
+}
+
+/* Plane of attribute values a0, a1, a2 at vertices v0, v1, v2 (lp_state_setup.c's arithmetic). */
+struct plane_basis {
+    float x0, y0;
+    float dx01o, dy01o, dx20o, dy20o;
+};
+
+static void plane_setup(struct plane *p, const struct plane_basis *b, float a0, float a1, float a2)
+{
+    const float da01 = a0 - a1;
+    const float da20 = a2 - a0;
+    p->dadx = da01 * b->dy20o - da20 * b->dy01o;
+    p->dady = da20 * b->dx01o - da01 * b->dx20o;
+    p->a0 = a0 - (p->dadx * (b->x0 - 0.5f) + p->dady * (b->y0 - 0.5f));
+}
+
+static bool is_front(const struct gl_context *ctx, bool ccw)
+{
+    return (ctx->polygon.front_face == GL_CCW) == ccw;
+}
+
+void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const struct vertex *v1,
+                     const struct vertex *v2, const float flat_color[4])
+{
+    int64_t X[3], Y[3];
+    const struct vertex *v[3] = { v0, v1, v2 };
+    for (int i = 0; i < 3; i++)
+        if (!snap(v[i]->win[0], &X[i]) || !snap(v[i]->win[1], &Y[i]))
+            return;
+
+    int64_t area = (X[0] - X[1]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[0] - Y[1]);
+    if (area == 0)
+        return;
+    /* Positive area in the y-down framebuffer is counter-clockwise in GL window coordinates. */
+    const bool front = is_front(ctx, area > 0);
+    if (ctx->polygon.cull_enabled) {
+        const GLenum cull = ctx->polygon.cull_face;
+        if (cull == GL_FRONT_AND_BACK || (cull == GL_FRONT && front) || (cull == GL_BACK && !front))
+            return;
+    }
+    if (area < 0) {
+        /* llvmpipe makes every triangle positive by swapping v0 and v1 (last-vertex provoking) or
+         * v1 and v2 (first-vertex provoking); attributes see the swapped order too. */
+        const int a = ctx->polygon.provoking_vertex == GL_FIRST_VERTEX_CONVENTION ? 1 : 0;
+        const int b = a + 1;
+        const struct vertex *tv = v[a]; v[a] = v[b]; v[b] = tv;
+        int64_t t = X[a]; X[a] = X[b]; X[b] = t;
+        t = Y[a]; Y[a] = Y[b]; Y[b] = t;
+        area = -area;
+    }
+
+    /* Edge functions with the bottom-left fill rule (bottom_edge_rule = 1). */
+    struct edge e[3];
+    for (int i = 0; i < 3; i++) {
+        const int j = (i + 1) % 3;
+        int64_t dcdx = Y[i] - Y[j];
+        int64_t dcdy = X[i] - X[j];
+        int64_t c = dcdx * X[i] - dcdy * Y[i];
+        if (dcdx < 0 || (dcdx == 0 && dcdy < 0))
+            c += 1;
+        e[i].c = c;
+        e[i].dcdx = dcdx * 256;
+        e[i].dcdy = dcdy * 256;
+    }
+
+    /* Pixel bounding box, clipped to the framebuffer. */
+    int64_t xmin = X[0], xmax = X[0], ymin = Y[0], ymax = Y[0];
+    for (int i = 1; i < 3; i++) {
+        if (X[i] < xmin) xmin = X[i];
+        if (X[i] > xmax) xmax = X[i];
+        if (Y[i] < ymin) ymin = Y[i];
+        if (Y[i] > ymax) ymax = Y[i];
+    }
+    int64_t px0 = floor_div(xmin, 256), px1 = floor_div(xmax + 255, 256);
+    int64_t py0 = floor_div(ymin, 256), py1 = floor_div(ymax + 255, 256);
+    if (px0 < 0) px0 = 0;
+    if (py0 < 0) py0 = 0;
+    if (px1 > ctx->fb.width - 1) px1 = ctx->fb.width - 1;
+    if (py1 > ctx->fb.height - 1) py1 = ctx->fb.height - 1;
+    if (px0 > px1 || py0 > py1)
+        return;
+
+    /* Attribute planes from the float window positions. */
+    const float x0 = v[0]->win[0], y0 = v[0]->win[1];
+    const float dx01 = x0 - v[1]->win[0], dy01 = y0 - v[1]->win[1];
+    const float dx20 = v[2]->win[0] - x0, dy20 = v[2]->win[1] - y0;
+    const float ooa = 1.0f / (dx01 * dy20 - dy01 * dx20);
+    const struct plane_basis basis = {
+        x0, y0, dx01 * ooa, dy01 * ooa, dx20 * ooa, dy20 * ooa,
+    };
+    struct tri_planes tp;
+    plane_setup(&tp.z, &basis, v[0]->win[2], v[1]->win[2], v[2]->win[2]);
+    tp.flat = ctx->polygon.shade_model == GL_FLAT;
+    if (tp.flat) {
+        for (int k = 0; k < 4; k++)
+            tp.flat_color[k] = flat_color[k];
+    } else {
+        /* Perspective-correct colour: interpolate colour/w and 1/w. */
+        plane_setup(&tp.w, &basis, v[0]->win[3], v[1]->win[3], v[2]->win[3]);
+        for (int k = 0; k < 4; k++)
+            plane_setup(&tp.color[k], &basis, v[0]->color[k] * v[0]->win[3],
+                        v[1]->color[k] * v[1]->win[3], v[2]->color[k] * v[2]->win[3]);
+    }
+
+    for (int64_t y = py0; y <= py1; y++) {
+        int64_t lo = px0, hi = px1;
+        for (int i = 0; i < 3 && lo <= hi; i++)
+            edge_span(&e[i], y, &lo, &hi);
+        if (lo <= hi)
+            fragment_span(ctx, &tp, (int)y, (int)lo, (int)hi);
+    }
+}

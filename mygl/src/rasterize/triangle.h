@@ -1,0 +1,37 @@
+/*
+ * triangle.h — triangle rasterisation as llvmpipe does it (llvmpipe-facts §3-§4): 8-bit sub-pixel
+ * snapping with round-to-nearest-even, 64-bit edge functions with the bottom-left fill rule in the
+ * y-down framebuffer, and attribute planes in float evaluated at each pixel.
+ */
+#ifndef MYGL_TRIANGLE_H
+#define MYGL_TRIANGLE_H
+
+#include "vertex/vertex.h"
+
+struct gl_context;
+
+/* An attribute plane: a(X, Y) = dady*Y + (dadx*X + a0) at integer pixel (X, Y), y-down. */
+struct plane {
+    float a0, dadx, dady;
+};
+
+static inline float plane_eval(const struct plane *p, float x, float y)
+{
+    return p->dady * y + (p->dadx * x + p->a0);
+}
+
+/* Everything the fragment stage needs to shade one triangle's pixels. */
+struct tri_planes {
+    struct plane z;
+    struct plane w;          /* 1/w, for perspective correction */
+    struct plane color[4];   /* colour * 1/w (smooth shading) */
+    bool flat;
+    float flat_color[4];
+};
+
+/* Rasterise a triangle whose vertices carry window positions (y-down) in setup order.
+ * flat_color is the provoking vertex's colour, used under GL_FLAT. */
+void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const struct vertex *v1,
+                     const struct vertex *v2, const float flat_color[4]);
+
+#endif

@@ -1,0 +1,50 @@
+/* enable.c — glEnable, glDisable and glIsEnabled for the capabilities mygl implements. */
+#include "context/context.h"
+
+/* The boolean behind a capability, or NULL if mygl does not know it. */
+static bool *capability(struct gl_context *ctx, GLenum cap)
+{
+    switch (cap) {
+    case GL_DEPTH_TEST: return &ctx->fragment.depth_test;
+    case GL_CULL_FACE:  return &ctx->polygon.cull_enabled;
+    case GL_DITHER:     return &ctx->fragment.dither;
+    default:            return NULL;
+    }
+}
+
+static void set_enabled(GLenum cap, bool value)
+{
+    GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    bool *flag = capability(ctx, cap);
+    if (!flag) {
+        gl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    if (*flag == value)
+        return;
+    FLUSH_VERTICES(ctx);
+    *flag = value;
+}
+
+GLAPI void GLAPIENTRY glEnable(GLenum cap)
+{
+    set_enabled(cap, true);
+}
+
+GLAPI void GLAPIENTRY glDisable(GLenum cap)
+{
+    set_enabled(cap, false);
+}
+
+GLAPI GLboolean GLAPIENTRY glIsEnabled(GLenum cap)
+{
+    GET_CONTEXT_OR(ctx, GL_FALSE);
+    if (!context_outside_begin_end(ctx))
+        return GL_FALSE;
+    bool *flag = capability(ctx, cap);
+    if (!flag) {
+        gl_error(ctx, GL_INVALID_ENUM);
+        return GL_FALSE;
+    }
+    return *flag ? GL_TRUE : GL_FALSE;
+}

@@ -1,0 +1,214 @@
+/*
+ * get.c — glGetBooleanv/Integerv/Floatv/Doublev.  Each state value is fetched once into a small
+ * typed list and converted to the caller's type with GL's rules (GL 1.5 §6.1.2): integers and enums
+ * convert exactly; floats round to the nearest integer; colours map [-1,1] linearly onto the integer
+ * range; anything non-zero is GL_TRUE.
+ */
+#include "context/context.h"
+
+#include <math.h>
+#include <string.h>
+
+enum value_kind { KIND_INT, KIND_FLOAT, KIND_COLOR, KIND_DOUBLE };
+
+struct state_values {
+    enum value_kind kind;
+    int count;
+    double v[16];
+};
+
+static void put_ints(struct state_values *s, int n, const GLint *v)
+{
+    s->kind = KIND_INT;
+    s->count = n;
+    for (int i = 0; i < n; i++)
+        s->v[i] = v[i];
+}
+
+static void put_int(struct state_values *s, GLint v)
+{
+    put_ints(s, 1, &v);
+}
+
+static void put_floats(struct state_values *s, enum value_kind kind, int n, const GLfloat *v)
+{
+    s->kind = kind;
+    s->count = n;
+    for (int i = 0; i < n; i++)
+        s->v[i] = v[i];
+}
+
+static const struct matrix_stack *texture_stack(const struct gl_context *ctx)
+{
+    return &ctx->transform.texture[ctx->transform.active_texture];
+}
+
+/* Fetch the value(s) of pname; false if mygl does not know the name. */
+static bool fetch_state(const struct gl_context *ctx, GLenum pname, struct state_values *s)
+{
+    const struct transform_state *t = &ctx->transform;
+    const struct framebuffer *fb = &ctx->fb;
+    switch (pname) {
+    /* Transform */
+    case GL_MATRIX_MODE:                 put_int(s, (GLint)t->matrix_mode); return true;
+    case GL_MODELVIEW_MATRIX:            put_floats(s, KIND_FLOAT, 16, t->modelview.stack[t->modelview.depth].m); return true;
+    case GL_PROJECTION_MATRIX:           put_floats(s, KIND_FLOAT, 16, t->projection.stack[t->projection.depth].m); return true;
+    case GL_TEXTURE_MATRIX:              put_floats(s, KIND_FLOAT, 16, texture_stack(ctx)->stack[texture_stack(ctx)->depth].m); return true;
+    case GL_MODELVIEW_STACK_DEPTH:       put_int(s, t->modelview.depth + 1); return true;
+    case GL_PROJECTION_STACK_DEPTH:      put_int(s, t->projection.depth + 1); return true;
+    case GL_TEXTURE_STACK_DEPTH:         put_int(s, texture_stack(ctx)->depth + 1); return true;
+    case GL_MAX_MODELVIEW_STACK_DEPTH:   put_int(s, MYGL_MAX_MODELVIEW_STACK_DEPTH); return true;
+    case GL_MAX_PROJECTION_STACK_DEPTH:  put_int(s, MYGL_MAX_PROJECTION_STACK_DEPTH); return true;
+    case GL_MAX_TEXTURE_STACK_DEPTH:     put_int(s, MYGL_MAX_TEXTURE_STACK_DEPTH); return true;
+    case GL_VIEWPORT:                    put_ints(s, 4, t->viewport); return true;
+    case GL_DEPTH_RANGE:
+        s->kind = KIND_DOUBLE;
+        s->count = 2;
+        s->v[0] = t->depth_range[0];
+        s->v[1] = t->depth_range[1];
+        return true;
+
+    /* Polygons and fragments */
+    case GL_SHADE_MODEL:         put_int(s, (GLint)ctx->polygon.shade_model); return true;
+    case GL_PROVOKING_VERTEX:    put_int(s, (GLint)ctx->polygon.provoking_vertex); return true;
+    case GL_CULL_FACE:           put_int(s, ctx->polygon.cull_enabled); return true;
+    case GL_CULL_FACE_MODE:      put_int(s, (GLint)ctx->polygon.cull_face); return true;
+    case GL_FRONT_FACE:          put_int(s, (GLint)ctx->polygon.front_face); return true;
+    case GL_DEPTH_TEST:          put_int(s, ctx->fragment.depth_test); return true;
+    case GL_DEPTH_FUNC:          put_int(s, (GLint)ctx->fragment.depth_func); return true;
+    case GL_DEPTH_WRITEMASK:     put_int(s, ctx->fragment.depth_mask); return true;
+    case GL_DITHER:              put_int(s, ctx->fragment.dither); return true;
+    case GL_CLAMP_VERTEX_COLOR:  put_int(s, (GLint)ctx->fragment.clamp_vertex_color); return true;
+    case GL_CLAMP_FRAGMENT_COLOR: put_int(s, (GLint)ctx->fragment.clamp_fragment_color); return true;
+    case GL_CLAMP_READ_COLOR:    put_int(s, (GLint)ctx->fragment.clamp_read_color); return true;
+    case GL_COLOR_CLEAR_VALUE:   put_floats(s, KIND_COLOR, 4, ctx->clear.color); return true;
+    case GL_DEPTH_CLEAR_VALUE:
+        s->kind = KIND_DOUBLE;
+        s->count = 1;
+        s->v[0] = ctx->clear.depth;
+        return true;
+
+    /* Current attributes */
+    case GL_CURRENT_COLOR:          put_floats(s, KIND_COLOR, 4, ctx->current.color); return true;
+    case GL_CURRENT_NORMAL:         put_floats(s, KIND_FLOAT, 3, ctx->current.normal); return true;
+    case GL_CURRENT_TEXTURE_COORDS: put_floats(s, KIND_FLOAT, 4, ctx->current.texcoord); return true;
+
+    /* Framebuffer */
+    case GL_RED_BITS: case GL_GREEN_BITS: case GL_BLUE_BITS: case GL_ALPHA_BITS:
+        put_int(s, 8); return true;
+    case GL_DEPTH_BITS:     put_int(s, fb->color ? fb->depth_bits : ctx->osmesa.depth_bits); return true;
+    case GL_STENCIL_BITS:   put_int(s, fb->color ? fb->stencil_bits : ctx->osmesa.stencil_bits); return true;
+    case GL_ACCUM_RED_BITS: case GL_ACCUM_GREEN_BITS: case GL_ACCUM_BLUE_BITS: case GL_ACCUM_ALPHA_BITS:
+        put_int(s, ctx->osmesa.accum_bits); return true;
+    case GL_INDEX_BITS:     put_int(s, 0); return true;
+    case GL_AUX_BUFFERS:    put_int(s, 0); return true;
+    case GL_RGBA_MODE:      put_int(s, 1); return true;
+    case GL_INDEX_MODE:     put_int(s, 0); return true;
+    case GL_DOUBLEBUFFER:   put_int(s, 0); return true;
+    case GL_STEREO:         put_int(s, 0); return true;
+    case GL_DRAW_BUFFER:    put_int(s, GL_FRONT); return true;
+    case GL_READ_BUFFER:    put_int(s, GL_FRONT); return true;
+    case GL_SUBPIXEL_BITS:  put_int(s, MYGL_SUBPIXEL_BITS); return true;
+
+    /* Limits */
+    case GL_MAX_VIEWPORT_DIMS: {
+        const GLint dims[2] = { MYGL_MAX_VIEWPORT_DIM, MYGL_MAX_VIEWPORT_DIM };
+        put_ints(s, 2, dims);
+        return true;
+    }
+    case GL_MAX_TEXTURE_SIZE:        put_int(s, MYGL_MAX_TEXTURE_SIZE); return true;
+    case GL_MAX_LIGHTS:              put_int(s, MYGL_MAX_LIGHTS); return true;
+    case GL_MAX_CLIP_PLANES:         put_int(s, MYGL_MAX_CLIP_PLANES); return true;
+    case GL_MAX_TEXTURE_UNITS:       put_int(s, MYGL_MAX_TEXTURE_UNITS); return true;
+    case GL_MAX_ATTRIB_STACK_DEPTH:  put_int(s, MYGL_MAX_ATTRIB_STACK_DEPTH); return true;
+    case GL_MAX_CLIENT_ATTRIB_STACK_DEPTH: put_int(s, MYGL_MAX_CLIENT_ATTRIB_STACK_DEPTH); return true;
+    case GL_MAX_NAME_STACK_DEPTH:    put_int(s, MYGL_MAX_NAME_STACK_DEPTH); return true;
+
+    /* Pixel store */
+    case GL_PACK_ALIGNMENT:     put_int(s, ctx->pack.alignment); return true;
+    case GL_PACK_ROW_LENGTH:    put_int(s, ctx->pack.row_length); return true;
+    case GL_PACK_SKIP_PIXELS:   put_int(s, ctx->pack.skip_pixels); return true;
+    case GL_PACK_SKIP_ROWS:     put_int(s, ctx->pack.skip_rows); return true;
+    case GL_PACK_SWAP_BYTES:    put_int(s, ctx->pack.swap_bytes); return true;
+    case GL_PACK_LSB_FIRST:     put_int(s, ctx->pack.lsb_first); return true;
+    case GL_PACK_IMAGE_HEIGHT:  put_int(s, ctx->pack.image_height); return true;
+    case GL_PACK_SKIP_IMAGES:   put_int(s, ctx->pack.skip_images); return true;
+    case GL_UNPACK_ALIGNMENT:   put_int(s, ctx->unpack.alignment); return true;
+    case GL_UNPACK_ROW_LENGTH:  put_int(s, ctx->unpack.row_length); return true;
+    case GL_UNPACK_SKIP_PIXELS: put_int(s, ctx->unpack.skip_pixels); return true;
+    case GL_UNPACK_SKIP_ROWS:   put_int(s, ctx->unpack.skip_rows); return true;
+    case GL_UNPACK_SWAP_BYTES:  put_int(s, ctx->unpack.swap_bytes); return true;
+    case GL_UNPACK_LSB_FIRST:   put_int(s, ctx->unpack.lsb_first); return true;
+    case GL_UNPACK_IMAGE_HEIGHT: put_int(s, ctx->unpack.image_height); return true;
+    case GL_UNPACK_SKIP_IMAGES: put_int(s, ctx->unpack.skip_images); return true;
+    default:
+        return false;
+    }
+}
+
+/* Shared prologue: NULL destination and Begin/End checks, then the lookup. */
+static bool get_values(GLenum pname, const void *params, struct state_values *s)
+{
+    GET_CONTEXT_OR(ctx, false);
+    if (!context_outside_begin_end(ctx))
+        return false;
+    if (!fetch_state(ctx, pname, s)) {
+        gl_error(ctx, GL_INVALID_ENUM);
+        return false;
+    }
+    return params != NULL;
+}
+
+static GLint to_int(enum value_kind kind, double v)
+{
+    switch (kind) {
+    case KIND_INT:
+        return (GLint)v;
+    case KIND_COLOR:
+        /* Mesa's FLOAT_TO_INT: (GLint)(2147483647.0 * x), x clamped to [-1, 1]. */
+        if (v > 1.0) v = 1.0;
+        if (v < -1.0) v = -1.0;
+        return (GLint)(2147483647.0 * v);
+    default:
+        if (!(v == v)) return 0;
+        if (v >= 2147483647.0) return 2147483647;
+        if (v <= -2147483648.0) return (GLint)-2147483647 - 1;
+        return (GLint)(v >= 0.0 ? v + 0.5 : v - 0.5);   /* round to nearest */
+    }
+}
+
+GLAPI void GLAPIENTRY glGetBooleanv(GLenum pname, GLboolean *params)
+{
+    struct state_values s;
+    if (!get_values(pname, params, &s))
+        return;
+    for (int i = 0; i < s.count; i++)
+        params[i] = s.v[i] != 0.0 ? GL_TRUE : GL_FALSE;
+}
+
+GLAPI void GLAPIENTRY glGetIntegerv(GLenum pname, GLint *params)
+{
+    struct state_values s;
+    if (!get_values(pname, params, &s))
+        return;
+    for (int i = 0; i < s.count; i++)
+        params[i] = to_int(s.kind, s.v[i]);
+}
+
+GLAPI void GLAPIENTRY glGetFloatv(GLenum pname, GLfloat *params)
+{
+    struct state_values s;
+    if (!get_values(pname, params, &s))
+        return;
+    for (int i = 0; i < s.count; i++)
+        params[i] = (GLfloat)s.v[i];
+}
+
+GLAPI void GLAPIENTRY glGetDoublev(GLenum pname, GLdouble *params)
+{
+    struct state_values s;
+    if (!get_values(pname, params, &s))
+        return;
+    for (int i = 0; i < s.count; i++)
+        params[i] = s.v[i];
+}

@@ -1,0 +1,25 @@
+/*
+ * draw.h — drawing a batch of vertices: transform to clip space, classify against the clip volume,
+ * assemble primitives in the vertex order llvmpipe's setup sees, clip, and hand triangles on.
+ */
+#ifndef MYGL_DRAW_H
+#define MYGL_DRAW_H
+
+#include "vertex/vertex.h"
+
+struct gl_context;
+
+/* The viewport transform in llvmpipe's y-down window space (llvmpipe-facts §2). */
+struct viewport_xform {
+    float scale[3];
+    float translate[3];
+};
+
+void draw_prims(struct gl_context *ctx, struct vertex *verts, int count,
+                const struct immediate_prim *prims, int prim_count);
+
+/* Window position of a vertex from its clip position: 1/w, then (c * 1/w) * scale + translate, each
+ * product and sum rounded (no FMA; the references are rendered with GALLIUM_OVERRIDE_CPU_CAPS=sse4.1). */
+void draw_window_position(const struct viewport_xform *vp, struct vertex *v);
+
+#endif
