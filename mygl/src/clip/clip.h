@@ -23,10 +23,11 @@ enum {
 
 unsigned clip_mask(const float clip[4]);
 
-/* Clip triangle (v0, v1, v2).  Writes up to CLIP_MAX_POLYGON vertex pointers to out (new vertices
+/* Clip triangle (v0, v1, v2) against the planes in `planes`.  Writes up to CLIP_MAX_POLYGON vertex pointers to out (new vertices
  * live in storage) and returns the vertex count, or 0 when nothing is left. */
-int clip_triangle(const struct vertex *v0, const struct vertex *v1, const struct vertex *v2,
-                  unsigned planes, const struct viewport_xform *vp,
+struct gl_context;
+int clip_triangle(const struct gl_context *ctx, const struct vertex *v0, const struct vertex *v1,
+                  const struct vertex *v2, unsigned planes,
                   struct vertex storage[CLIP_MAX_POLYGON], const struct vertex *out[CLIP_MAX_POLYGON]);
 
 #endif

@@ -5,6 +5,7 @@
  * plane with new = a + t * (b - a), the same t for position and colour.
  */
 #include "clip/clip.h"
+#include "context/context.h"
 
 #include <math.h>
 
@@ -35,23 +36,28 @@ static inline float lerp(float t, float a, float b)
     return a + t * (b - a);
 }
 
-/* dst = a + t * (b - a) for every interpolated attribute, then a fresh window position. */
+/* dst = a + t * (b - a) for the position and every varying of the draw, then a fresh window
+ * position. */
 static void interpolate(struct vertex *dst, float t, const struct vertex *a, const struct vertex *b,
-                        const struct viewport_xform *vp)
+                        const struct draw_state *ds)
 {
-    for (int i = 0; i < 4; i++) {
+    for (int i = 0; i < 4; i++)
         dst->clip[i] = lerp(t, a->clip[i], b->clip[i]);
-        dst->color[i] = lerp(t, a->color[i], b->color[i]);
-        dst->obj[i] = 0.0f;
+    for (unsigned mask = ds->vary_mask; mask; mask &= mask - 1) {
+        const int first = 4 * __builtin_ctz(mask);
+        for (int i = first; i < first + 4; i++)
+            dst->vary[i] = lerp(t, a->vary[i], b->vary[i]);
     }
     dst->clipmask = 0;
-    draw_window_position(vp, dst);
+    dst->edge_flag = GL_TRUE;
+    draw_window_position(&ds->vp, dst);
 }
 
-int clip_triangle(const struct vertex *v0, const struct vertex *v1, const struct vertex *v2,
-                  unsigned planes, const struct viewport_xform *vp,
+int clip_triangle(const struct gl_context *ctx, const struct vertex *v0, const struct vertex *v1,
+                  const struct vertex *v2, unsigned planes,
                   struct vertex storage[CLIP_MAX_POLYGON], const struct vertex *out[CLIP_MAX_POLYGON])
 {
+    const struct draw_state *ds = &ctx->draw;
     const struct vertex *list_a[CLIP_MAX_POLYGON + 1], *list_b[CLIP_MAX_POLYGON + 1];
     const struct vertex **in = list_a, **outl = list_b;
     int n = 3, used = 0;
@@ -90,15 +96,15 @@ int clip_triangle(const struct vertex *v0, const struct vertex *v1, const struct
                 if (dp < 0.0f) {
                     /* Leaving the volume: start from whichever end is nearer the plane. */
                     if (-dp < dp_prev)
-                        interpolate(nv, dp / denom, cur, prev, vp);
+                        interpolate(nv, dp / denom, cur, prev, ds);
                     else
-                        interpolate(nv, -dp_prev / denom, prev, cur, vp);
+                        interpolate(nv, -dp_prev / denom, prev, cur, ds);
                 } else {
                     /* Coming back in. */
                     if (-dp_prev < dp)
-                        interpolate(nv, -dp_prev / denom, prev, cur, vp);
+                        interpolate(nv, -dp_prev / denom, prev, cur, ds);
                     else
-                        interpolate(nv, dp / denom, cur, prev, vp);
+                        interpolate(nv, dp / denom, cur, prev, ds);
                 }
                 outl[count++] = nv;
             }

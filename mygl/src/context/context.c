@@ -35,6 +35,11 @@ struct gl_context *context_create(void)
     struct gl_context *ctx = calloc(1, sizeof(*ctx));
     if (!ctx)
         return NULL;
+    ctx->span = malloc(sizeof(*ctx->span));
+    if (!ctx->span) {
+        free(ctx);
+        return NULL;
+    }
     ctx->error = GL_NO_ERROR;
     init_transform(&ctx->transform);
 
@@ -58,7 +63,10 @@ struct gl_context *context_create(void)
     const GLfloat white[4] = { 1, 1, 1, 1 };
     memcpy(ctx->current.color, white, sizeof(white));
     ctx->current.normal[2] = 1.0f;
-    ctx->current.texcoord[3] = 1.0f;
+    for (int u = 0; u < MYGL_MAX_TEXTURE_UNITS; u++)
+        ctx->current.texcoord[u][3] = 1.0f;
+    ctx->current.secondary_color[3] = 1.0f;
+    ctx->current.edge_flag = GL_TRUE;
 
     immediate_init(&ctx->immediate);
     ctx->osmesa.y_up = true;
@@ -72,5 +80,6 @@ void context_destroy(struct gl_context *ctx)
     immediate_free(&ctx->immediate);
     framebuffer_free(&ctx->fb);
     free(ctx->osmesa.depth_copy);
+    free(ctx->span);
     free(ctx);
 }

@@ -15,6 +15,8 @@
 #include "state/matrix.h"
 #include "framebuffer/framebuffer.h"
 #include "vertex/vertex.h"
+#include "vertex/draw.h"
+#include "rasterize/span.h"
 
 /* One matrix stack (modelview, projection, or one texture unit's). */
 struct matrix_stack {
@@ -104,6 +106,8 @@ struct gl_context {
     struct pixel_store pack, unpack;
     struct current_attribs current;   /* glColor, glNormal, glTexCoord... */
     struct immediate immediate;       /* glBegin/glEnd vertices waiting to be drawn */
+    struct draw_state draw;           /* derived per draw */
+    struct span *span;                /* scratch: the fragments being shaded */
 };
 
 /* The thread's current context (NULL if none). */

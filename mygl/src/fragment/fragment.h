@@ -1,16 +1,22 @@
 /*
- * fragment.h — the per-fragment operations, in the specification's order, for a run of covered
- * pixels of one row: attribute evaluation, depth test, colour conversion and write.
+ * fragment.h — the per-fragment operations, applied to a span of fragments in the order GL 1.5
+ * chapter 4 gives them (texturing, colour sum, fog, then scissor, alpha, stencil and depth tests,
+ * then blending, logic op and masks).  The driver is fragment_process_span(); each stage lives in its
+ * own file.
  */
 #ifndef MYGL_FRAGMENT_H
 #define MYGL_FRAGMENT_H
 
-#include "rasterize/triangle.h"
+#include "rasterize/span.h"
 
 struct gl_context;
 
-/* Shade and write pixels x0..x1 (inclusive) of framebuffer row y (y-down). */
-void fragment_span(struct gl_context *ctx, const struct tri_planes *tp, int y, int x0, int x1);
+/* Shade, test and write the live fragments of a span. */
+void fragment_process_span(struct gl_context *ctx, struct span *sp);
+
+/* Stages (each ignores fragments whose live flag is 0). */
+void fragment_depth_stencil(struct gl_context *ctx, struct span *sp);   /* depth_stencil.c */
+void fragment_write_color(struct gl_context *ctx, struct span *sp);     /* color_write.c */
 
 /* Float colour to an 8-bit channel as llvmpipe packs it: min(c, 1) * 255, round to nearest even,
  * saturate (llvmpipe-facts §4). */

@@ -8,7 +8,8 @@
  * bias.  Because each E is linear in X, the covered run of a row is found exactly with integer
  * division instead of testing pixel by pixel.
  *
- * Attributes use the unsnapped float positions of the same (possibly swapped) vertices.
+ * Attributes use the unsnapped float positions of the same (possibly swapped) vertices: one plane
+ * per varying, premultiplied by 1/w, divided at each pixel by the interpolated 1/w.
  */
 #include "rasterize/triangle.h"
 #include "context/context.h"
@@ -55,7 +56,7 @@ static void edge_span(const struct edge *e, int64_t y, int64_t *lo, int64_t *hi)
     }
 }
 
-/* Plane of attribute values a0, a1, a2 at vertices v0, v1, v2 (lp_state_setup.c's arithmetic). */
+/* The shared part of every attribute plane of one triangle (lp_state_setup.c's arithmetic). */
 struct plane_basis {
     float x0, y0;
     float dx01o, dy01o, dx20o, dy20o;
@@ -70,13 +71,57 @@ static void plane_setup(struct plane *p, const struct plane_basis *b, float a0, 
     p->a0 = a0 - (p->dadx * (b->x0 - 0.5f) + p->dady * (b->y0 - 0.5f));
 }
 
+/* One triangle's planes, ready for its spans. */
+struct tri_shader {
+    struct plane z, w;
+    int count;                         /* active varying slots */
+    unsigned char dst[VARY_COUNT];     /* slot written */
+    bool constant[VARY_COUNT];         /* flat: value fixed */
+    float value[VARY_COUNT];           /* the flat value */
+    struct plane p[VARY_COUNT];
+};
+
+static void shade_run(struct gl_context *ctx, const struct tri_shader *ts, bool front, int y, int x0, int x1)
+{
+    struct span *sp = ctx->span;
+    const float fy = (float)y;
+    for (int start = x0; start <= x1; start += SPAN_MAX) {
+        const int n = (x1 - start + 1) < SPAN_MAX ? (x1 - start + 1) : SPAN_MAX;
+        sp->x = start;
+        sp->y = y;
+        sp->count = n;
+        sp->front_facing = front;
+        sp->vary_mask = ctx->draw.vary_mask;
+        float rw[SPAN_MAX];
+        for (int i = 0; i < n; i++) {
+            const float fx = (float)(start + i);
+            float z = plane_eval(&ts->z, fx, fy);
+            sp->z[i] = z > 0.0f ? (z < 1.0f ? z : 1.0f) : 0.0f;
+            rw[i] = 1.0f / plane_eval(&ts->w, fx, fy);
+            sp->live[i] = 1;
+        }
+        for (int k = 0; k < ts->count; k++) {
+            float *dst = sp->attr[ts->dst[k]];
+            if (ts->constant[k]) {
+                for (int i = 0; i < n; i++)
+                    dst[i] = ts->value[k];
+            } else {
+                const struct plane *p = &ts->p[k];
+                for (int i = 0; i < n; i++)
+                    dst[i] = plane_eval(p, (float)(start + i), fy) * rw[i];
+            }
+        }
+        fragment_process_span(ctx, sp);
+    }
+}
+
 static bool is_front(const struct gl_context *ctx, bool ccw)
 {
     return (ctx->polygon.front_face == GL_CCW) == ccw;
 }
 
 void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const struct vertex *v1,
-                     const struct vertex *v2, const float flat_color[4])
+                     const struct vertex *v2, const struct vertex *provoking)
 {
     int64_t X[3], Y[3];
     const struct vertex *v[3] = { v0, v1, v2 };
@@ -144,18 +189,31 @@ void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const stru
     const struct plane_basis basis = {
         x0, y0, dx01 * ooa, dy01 * ooa, dx20 * ooa, dy20 * ooa,
     };
-    struct tri_planes tp;
-    plane_setup(&tp.z, &basis, v[0]->win[2], v[1]->win[2], v[2]->win[2]);
-    tp.flat = ctx->polygon.shade_model == GL_FLAT;
-    if (tp.flat) {
-        for (int k = 0; k < 4; k++)
-            tp.flat_color[k] = flat_color[k];
-    } else {
-        /* Perspective-correct colour: interpolate colour/w and 1/w. */
-        plane_setup(&tp.w, &basis, v[0]->win[3], v[1]->win[3], v[2]->win[3]);
-        for (int k = 0; k < 4; k++)
-            plane_setup(&tp.color[k], &basis, v[0]->color[k] * v[0]->win[3],
-                        v[1]->color[k] * v[1]->win[3], v[2]->color[k] * v[2]->win[3]);
+    struct tri_shader ts;
+    plane_setup(&ts.z, &basis, v[0]->win[2], v[1]->win[2], v[2]->win[2]);
+    plane_setup(&ts.w, &basis, v[0]->win[3], v[1]->win[3], v[2]->win[3]);
+
+    /* Two-sided lighting: a back-facing triangle reads its colours from the back slots. */
+    const bool flat = ctx->polygon.shade_model == GL_FLAT;
+    const int color_offset = (ctx->draw.two_sided && !front) ? VARY_BCOLOR0 - VARY_COLOR0 : 0;
+    ts.count = 0;
+    for (unsigned mask = ctx->draw.vary_mask & ~(VARYMASK_BCOLOR0 | VARYMASK_BCOLOR1); mask; mask &= mask - 1) {
+        const int group = __builtin_ctz(mask);
+        const bool is_color = group == 0 || group == 1;
+        const int width = group == 4 ? 1 : 4;   /* the fog group has a single float */
+        for (int c = 0; c < width; c++) {
+            const int slot = group * 4 + c;
+            const int src = is_color ? slot + color_offset : slot;
+            const int k = ts.count++;
+            ts.dst[k] = (unsigned char)slot;
+            ts.constant[k] = flat && is_color;
+            if (ts.constant[k]) {
+                ts.value[k] = provoking->vary[src];
+            } else {
+                plane_setup(&ts.p[k], &basis, v[0]->vary[src] * v[0]->win[3], v[1]->vary[src] * v[1]->win[3],
+                            v[2]->vary[src] * v[2]->win[3]);
+            }
+        }
     }
 
     for (int64_t y = py0; y <= py1; y++) {
@@ -163,6 +221,6 @@ void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const stru
         for (int i = 0; i < 3 && lo <= hi; i++)
             edge_span(&e[i], y, &lo, &hi);
         if (lo <= hi)
-            fragment_span(ctx, &tp, (int)y, (int)lo, (int)hi);
+            shade_run(ctx, &ts, front, (int)y, (int)lo, (int)hi);
     }
 }

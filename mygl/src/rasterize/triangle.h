@@ -20,18 +20,9 @@ static inline float plane_eval(const struct plane *p, float x, float y)
     return p->dady * y + (p->dadx * x + p->a0);
 }
 
-/* Everything the fragment stage needs to shade one triangle's pixels. */
-struct tri_planes {
-    struct plane z;
-    struct plane w;          /* 1/w, for perspective correction */
-    struct plane color[4];   /* colour * 1/w (smooth shading) */
-    bool flat;
-    float flat_color[4];
-};
-
-/* Rasterise a triangle whose vertices carry window positions (y-down) in setup order.
- * flat_color is the provoking vertex's colour, used under GL_FLAT. */
+/* Rasterise a triangle whose vertices carry window positions (y-down) and varyings, in setup order.
+ * `provoking` supplies the colours under GL_FLAT (for a clipped triangle: the original one's). */
 void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const struct vertex *v1,
-                     const struct vertex *v2, const float flat_color[4]);
+                     const struct vertex *v2, const struct vertex *provoking);
 
 #endif

@@ -91,7 +91,7 @@ static bool fetch_state(const struct gl_context *ctx, GLenum pname, struct state
     /* Current attributes */
     case GL_CURRENT_COLOR:          put_floats(s, KIND_COLOR, 4, ctx->current.color); return true;
     case GL_CURRENT_NORMAL:         put_floats(s, KIND_FLOAT, 3, ctx->current.normal); return true;
-    case GL_CURRENT_TEXTURE_COORDS: put_floats(s, KIND_FLOAT, 4, ctx->current.texcoord); return true;
+    case GL_CURRENT_TEXTURE_COORDS: put_floats(s, KIND_FLOAT, 4, ctx->current.texcoord[ctx->transform.active_texture]); return true;
 
     /* Framebuffer */
     case GL_RED_BITS: case GL_GREEN_BITS: case GL_BLUE_BITS: case GL_ALPHA_BITS:

@@ -1,85 +1,19 @@
 /*
- * draw.c — from a batch of immediate-mode vertices to triangles on the rasteriser.
- *
- *   1. derived state: analyse the modelview and projection, rebuild MVP = P x MV (Mesa's order)
- *   2. per vertex: clip = MVP x obj (summed left to right), clip mask, colour clamp, window position
- *   3. per primitive: triangles in the vertex order llvmpipe's setup receives (llvmpipe-facts §3)
- *   4. per triangle: trivially accept, reject, or clip
+ * draw.c — from a batch of vertices to primitives on the rasterisers:
+ *   1. the vertex stage (vertex_stage.c) shades every vertex and classifies it against the volume;
+ *   2. per primitive: triangles in the vertex order llvmpipe's setup receives (llvmpipe-facts §3);
+ *   3. per triangle: trivially accept, reject, or clip.
  */
 #include "vertex/draw.h"
 #include "clip/clip.h"
 #include "context/context.h"
 #include "rasterize/triangle.h"
+#include "vertex/vertex_stage.h"
 
 #include <math.h>
 
-static void update_mvp(struct gl_context *ctx)
-{
-    struct transform_state *t = &ctx->transform;
-    struct gl_matrix *mv = stack_top(&t->modelview);
-    struct gl_matrix *p = stack_top(&t->projection);
-    if (mv->flags & MAT_DIRTY)
-        matrix_analyse(mv);
-    if (p->flags & MAT_DIRTY)
-        matrix_analyse(p);
-    if (t->mvp_dirty) {
-        matrix_mul_matrix(&t->mvp, p, mv);
-        t->mvp_dirty = false;
-    }
-}
-
-/* Viewport constants as Mesa derives them and st flips them for the y-down framebuffer. */
-static void viewport_xform(const struct gl_context *ctx, struct viewport_xform *vp)
-{
-    const struct transform_state *t = &ctx->transform;
-    const float x = (float)t->viewport[0], y = (float)t->viewport[1];
-    const float half_w = 0.5f * (float)t->viewport[2];
-    const float half_h = 0.5f * (float)t->viewport[3];
-    const double n = t->depth_range[0], f = t->depth_range[1];
-    vp->scale[0] = half_w;
-    vp->translate[0] = half_w + x;
-    vp->scale[1] = -half_h;
-    vp->translate[1] = (float)ctx->fb.height - (half_h + y);
-    vp->scale[2] = (float)(0.5 * (f - n));
-    vp->translate[2] = (float)(0.5 * (n + f));
-}
-
-void draw_window_position(const struct viewport_xform *vp, struct vertex *v)
-{
-    const float oow = 1.0f / v->clip[3];
-    for (int i = 0; i < 3; i++)
-        v->win[i] = v->clip[i] * oow * vp->scale[i] + vp->translate[i];
-    v->win[3] = oow;
-}
-
-/* Vertex colour clamp (GL_CLAMP_VERTEX_COLOR) as llvmpipe's min-then-max evaluates it: NaN gives 1
- * (llvmpipe-lighting-facts §6). */
-static inline float clamp01(float c)
-{
-    const float t = c < 1.0f ? c : 1.0f;
-    return t > 0.0f ? t : 0.0f;
-}
-
-static void transform_vertices(struct gl_context *ctx, struct vertex *verts, int count,
-                               const struct viewport_xform *vp)
-{
-    const float *m = ctx->transform.mvp.m;
-    for (int i = 0; i < count; i++) {
-        struct vertex *v = &verts[i];
-        const float x = v->obj[0], y = v->obj[1], z = v->obj[2], w = v->obj[3];
-        for (int k = 0; k < 4; k++)
-            v->clip[k] = x * m[k] + y * m[4 + k] + z * m[8 + k] + w * m[12 + k];
-        v->clipmask = clip_mask(v->clip);
-        for (int k = 0; k < 4; k++)
-            v->color[k] = clamp01(v->color[k]);
-        if (v->clipmask == 0)
-            draw_window_position(vp, v);
-    }
-}
-
 struct tri_sink {
     struct gl_context *ctx;
-    const struct viewport_xform *vp;
 };
 
 /* One triangle in setup order; the provoking (flat-shading) vertex is the last one. */
@@ -88,18 +22,18 @@ static void emit_triangle(const struct tri_sink *s, const struct vertex *a, cons
 {
     const unsigned or_mask = a->clipmask | b->clipmask | c->clipmask;
     if (or_mask == 0) {
-        raster_triangle(s->ctx, a, b, c, c->color);
+        raster_triangle(s->ctx, a, b, c, c);
         return;
     }
     if (a->clipmask & b->clipmask & c->clipmask)
         return;
     struct vertex storage[CLIP_MAX_POLYGON];
     const struct vertex *poly[CLIP_MAX_POLYGON];
-    const int n = clip_triangle(a, b, c, or_mask, s->vp, storage, poly);
+    const int n = clip_triangle(s->ctx, a, b, c, or_mask, storage, poly);
     /* The clipped polygon goes out as the fan (p[i-1], p[i], p[0]); flat shading keeps the original
      * provoking vertex's colour. */
     for (int i = 2; i < n; i++)
-        raster_triangle(s->ctx, poly[i - 1], poly[i], poly[0], c->color);
+        raster_triangle(s->ctx, poly[i - 1], poly[i], poly[0], c);
 }
 
 static bool any_clipped(const struct vertex *v, int count)
@@ -177,11 +111,9 @@ void draw_prims(struct gl_context *ctx, struct vertex *verts, int count,
 {
     if (!ctx->fb.color || count == 0)
         return;
-    update_mvp(ctx);
-    struct viewport_xform vp;
-    viewport_xform(ctx, &vp);
-    transform_vertices(ctx, verts, count, &vp);
-    const struct tri_sink sink = { ctx, &vp };
+    vertex_stage_prepare(ctx);
+    vertex_stage_run(ctx, verts, count);
+    const struct tri_sink sink = { ctx };
     for (int p = 0; p < prim_count; p++)
         draw_triangles_of(&sink, prims[p].mode, verts + prims[p].start, prims[p].count);
     ctx->fb_needs_flush = true;

@@ -1,9 +1,11 @@
 /*
- * draw.h — drawing a batch of vertices: transform to clip space, classify against the clip volume,
- * assemble primitives in the vertex order llvmpipe's setup sees, clip, and hand triangles on.
+ * draw.h — drawing a batch of vertices: run the vertex stage, classify against the clip volume,
+ * assemble primitives in the vertex order llvmpipe's setup sees, clip, and rasterise.
  */
 #ifndef MYGL_DRAW_H
 #define MYGL_DRAW_H
+
+#include <stdbool.h>
 
 #include "vertex/vertex.h"
 
@@ -13,6 +15,13 @@ struct gl_context;
 struct viewport_xform {
     float scale[3];
     float translate[3];
+};
+
+/* State derived once per draw and read by clipping, rasterisation and the fragment stage. */
+struct draw_state {
+    struct viewport_xform vp;
+    unsigned vary_mask;        /* VARYMASK_* of the varyings this draw produces */
+    bool two_sided;            /* back-facing triangles take the BCOLOR slots */
 };
 
 void draw_prims(struct gl_context *ctx, struct vertex *verts, int count,

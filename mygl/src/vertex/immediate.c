@@ -112,11 +112,17 @@ static void emit_vertex(struct gl_context *ctx, GLfloat x, GLfloat y, GLfloat z,
         im->capacity = cap;
     }
     struct vertex *v = &im->verts[im->count++];
+    const struct current_attribs *cur = &ctx->current;
     v->obj[0] = x;
     v->obj[1] = y;
     v->obj[2] = z;
     v->obj[3] = w;
-    memcpy(v->color, ctx->current.color, sizeof(v->color));
+    memcpy(v->color, cur->color, sizeof(v->color));
+    memcpy(v->secondary_color, cur->secondary_color, sizeof(v->secondary_color));
+    memcpy(v->normal, cur->normal, sizeof(v->normal));
+    memcpy(v->texcoord, cur->texcoord, sizeof(v->texcoord));
+    v->fog_coord = cur->fog_coord;
+    v->edge_flag = cur->edge_flag;
 }
 
 /* ---- glVertex ---------------------------------------------------------------------------- */

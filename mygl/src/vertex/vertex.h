@@ -2,10 +2,15 @@
  * vertex.h — vertices as the pipeline carries them, the current attributes, and the immediate-mode
  * buffer that collects glBegin/glEnd vertices until they are drawn.
  *
+ * A vertex holds its inputs (what glVertex latched) and its outputs: clip and window position plus
+ * the varyings, a flat array of floats at fixed slots (colours, fog coordinate, texture coordinates).
+ * Clipping and rasterisation treat every active slot alike: llvmpipe interpolates all of them with
+ * perspective correction (llvmpipe-facts §4), and only the colours obey GL_FLAT.
+ *
  * Drawing is deferred like Mesa's vbo module: consecutive glBegin/glEnd blocks are kept until a state
- * change, glFlush/glFinish or a full buffer, and adjacent blocks of the same independent primitive
- * type are merged into one draw.  This matters for bit-exactness: llvmpipe chooses the GL_QUADS
- * diagonal per draw (llvmpipe-facts §8, item 4).
+ * change, glFlush/glFinish or a read, and adjacent blocks of the same independent primitive type are
+ * merged into one draw.  This matters for bit-exactness: llvmpipe chooses the GL_QUADS diagonal per
+ * draw (llvmpipe-facts §8, item 4).
  */
 #ifndef MYGL_VERTEX_H
 #define MYGL_VERTEX_H
@@ -13,20 +18,54 @@
 #include <GL/gl.h>
 #include <stdbool.h>
 
+#include "config.h"
+
+/* Varying slots. */
+enum {
+    VARY_COLOR0 = 0,                        /* primary colour, front (rgba) */
+    VARY_COLOR1 = 4,                        /* secondary colour, front (rgba) */
+    VARY_BCOLOR0 = 8,                       /* primary colour, back (two-sided lighting) */
+    VARY_BCOLOR1 = 12,                      /* secondary colour, back */
+    VARY_FOG = 16,                          /* fog coordinate */
+    VARY_TEX0 = 20,                         /* texture coordinates of unit u at VARY_TEX0 + 4u */
+    VARY_COUNT = VARY_TEX0 + 4 * MYGL_MAX_TEXTURE_UNITS
+};
+
+/* Which varyings a draw produces (bit i covers slots 4i..4i+3). */
+enum {
+    VARYMASK_COLOR0 = 1u << 0,
+    VARYMASK_COLOR1 = 1u << 1,
+    VARYMASK_BCOLOR0 = 1u << 2,
+    VARYMASK_BCOLOR1 = 1u << 3,
+    VARYMASK_FOG = 1u << 4,
+    VARYMASK_TEX0 = 1u << 5,                /* unit u: VARYMASK_TEX0 << u */
+};
+
 /* The attributes a glVertex call latches. */
 struct current_attribs {
     GLfloat color[4];
+    GLfloat secondary_color[4];
     GLfloat normal[3];
-    GLfloat texcoord[4];
+    GLfloat texcoord[MYGL_MAX_TEXTURE_UNITS][4];
+    GLfloat fog_coord;
+    GLboolean edge_flag;
 };
 
 /* A vertex through the pipeline. */
 struct vertex {
-    GLfloat obj[4];        /* object coordinates, as given */
-    GLfloat color[4];      /* colour (clamped to [0,1] before interpolation) */
-    GLfloat clip[4];       /* clip coordinates (MVP x obj) */
-    GLfloat win[4];        /* window x, y (y-down, llvmpipe's space), z, and 1/w */
-    unsigned clipmask;     /* bit per failed clip plane (llvmpipe's order) */
+    /* inputs */
+    GLfloat obj[4];            /* object coordinates, as given */
+    GLfloat color[4];          /* glColor at glVertex time */
+    GLfloat normal[3];
+    GLfloat texcoord[MYGL_MAX_TEXTURE_UNITS][4];
+    GLfloat secondary_color[4];
+    GLfloat fog_coord;
+    GLboolean edge_flag;
+    /* outputs */
+    GLfloat clip[4];           /* clip coordinates (MVP x obj) */
+    GLfloat win[4];            /* window x, y (y-down, llvmpipe's space), z, and 1/w */
+    unsigned clipmask;         /* bit per failed clip plane (llvmpipe's order) */
+    GLfloat vary[VARY_COUNT];  /* varyings */
 };
 
 /* One glBegin/glEnd block (or several merged) inside the immediate buffer. */

@@ -1,0 +1,25 @@
+/*
+ * span.h — a run of fragments on one framebuffer row, as the rasterisers hand them to the fragment
+ * stage.  Every array is indexed by the fragment's position in the run; attr[] holds the varyings at
+ * their slots (vertex.h), filled only for the slots in vary_mask.
+ */
+#ifndef MYGL_SPAN_H
+#define MYGL_SPAN_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "vertex/vertex.h"
+
+#define SPAN_MAX 256
+
+struct span {
+    int x, y, count;             /* fragments (x .. x+count-1, y), y-down */
+    bool front_facing;           /* for two-sided stencil and lighting */
+    unsigned vary_mask;          /* VARYMASK_* bits of the slots present */
+    uint8_t live[SPAN_MAX];      /* 1 while the fragment survives */
+    float z[SPAN_MAX];           /* window depth in [0, 1] */
+    float attr[VARY_COUNT][SPAN_MAX];
+};
+
+#endif

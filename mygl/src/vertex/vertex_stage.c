@@ -1,0 +1,82 @@
+/*
+ * vertex_stage.c — per-vertex processing in the arithmetic of llvmpipe's fixed-function vertex
+ * program (llvmpipe-facts §2):
+ *   clip = MVP x obj, summed left to right as MUL + 3 MAD with no fusion, MVP = P x MV built on the CPU;
+ *   clip mask with strict comparisons; colours clamped to [0,1];
+ *   window position (1/w, then (c * 1/w) * scale + translate) for vertices inside the volume.
+ */
+#include "vertex/vertex_stage.h"
+#include "clip/clip.h"
+#include "context/context.h"
+
+static void update_mvp(struct gl_context *ctx)
+{
+    struct transform_state *t = &ctx->transform;
+    struct gl_matrix *mv = stack_top(&t->modelview);
+    struct gl_matrix *p = stack_top(&t->projection);
+    if (mv->flags & MAT_DIRTY)
+        matrix_analyse(mv);
+    if (p->flags & MAT_DIRTY)
+        matrix_analyse(p);
+    if (t->mvp_dirty) {
+        matrix_mul_matrix(&t->mvp, p, mv);
+        t->mvp_dirty = false;
+    }
+}
+
+/* Viewport constants as Mesa derives them and st flips them for the y-down framebuffer. */
+static void update_viewport(struct gl_context *ctx, struct viewport_xform *vp)
+{
+    const struct transform_state *t = &ctx->transform;
+    const float x = (float)t->viewport[0], y = (float)t->viewport[1];
+    const float half_w = 0.5f * (float)t->viewport[2];
+    const float half_h = 0.5f * (float)t->viewport[3];
+    const double n = t->depth_range[0], f = t->depth_range[1];
+    vp->scale[0] = half_w;
+    vp->translate[0] = half_w + x;
+    vp->scale[1] = -half_h;
+    vp->translate[1] = (float)ctx->fb.height - (half_h + y);
+    vp->scale[2] = (float)(0.5 * (f - n));
+    vp->translate[2] = (float)(0.5 * (n + f));
+}
+
+void vertex_stage_prepare(struct gl_context *ctx)
+{
+    update_mvp(ctx);
+    update_viewport(ctx, &ctx->draw.vp);
+    ctx->draw.vary_mask = VARYMASK_COLOR0;
+    ctx->draw.two_sided = false;
+}
+
+void draw_window_position(const struct viewport_xform *vp, struct vertex *v)
+{
+    const float oow = 1.0f / v->clip[3];
+    for (int i = 0; i < 3; i++)
+        v->win[i] = v->clip[i] * oow * vp->scale[i] + vp->translate[i];
+    v->win[3] = oow;
+}
+
+/* Vertex colour clamp (GL_CLAMP_VERTEX_COLOR) as llvmpipe's min-then-max evaluates it: NaN gives 1
+ * (llvmpipe-lighting-facts §6). */
+static inline float clamp01(float c)
+{
+    const float t = c < 1.0f ? c : 1.0f;
+    return t > 0.0f ? t : 0.0f;
+}
+
+void vertex_stage_run(struct gl_context *ctx, struct vertex *verts, int count)
+{
+    const float *m = ctx->transform.mvp.m;
+    const struct viewport_xform *vp = &ctx->draw.vp;
+    for (int i = 0; i < count; i++) {
+        struct vertex *v = &verts[i];
+        const float x = v->obj[0], y = v->obj[1], z = v->obj[2], w = v->obj[3];
+        for (int k = 0; k < 4; k++)
+            v->clip[k] = x * m[k] + y * m[4 + k] + z * m[8 + k] + w * m[12 + k];
+        v->clipmask = clip_mask(v->clip);
+        for (int k = 0; k < 4; k++)
+            v->vary[VARY_COLOR0 + k] = clamp01(v->color[k]);
+        if (v->clipmask == 0)
+            draw_window_position(vp, v);
+    }
+}
