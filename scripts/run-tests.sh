@@ -8,7 +8,8 @@
 # Usage (as root on a fresh Debian 12): scripts/run-tests.sh
 # Environment: JOBS (build jobs), CTEST_PARALLEL_LEVEL (test jobs; default: all cores),
 #              MYGL_TEST_TIMEOUT (seconds, for tests without a TIMEOUT of their own; default 1200).
-# In build-asan/, tests/lsan.supp (if present) is passed to LeakSanitizer as its suppressions file.
+# In build-asan/, leaks from inside Mesa's libOSMesa, and those listed in tests/lsan.supp (if
+# present), are suppressed.
 set -uo pipefail
 
 REPO_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -74,10 +75,13 @@ run_tree() {
 run_tree build
 
 TREE_ENV=(ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1)
-# Leaks inside Mesa's own libOSMesa (the oracle, not ours) can be suppressed in tests/lsan.supp.
-if [[ -f "$REPO_ROOT/tests/lsan.supp" ]]; then
-  TREE_ENV+=("LSAN_OPTIONS=suppressions=$REPO_ROOT/tests/lsan.supp:print_suppressions=0")
-fi
+# Mesa's libOSMesa (the oracle, not ours) leaks the buffers made by OSMesaMakeCurrent; suppress
+# leaks allocated from inside it, plus anything listed in tests/lsan.supp.
+{
+  echo "leak:libOSMesa.so"
+  if [[ -f "$REPO_ROOT/tests/lsan.supp" ]]; then cat "$REPO_ROOT/tests/lsan.supp"; fi
+} >"$LOG_DIR/lsan.supp"
+TREE_ENV+=("LSAN_OPTIONS=suppressions=$LOG_DIR/lsan.supp:print_suppressions=0")
 run_tree build-asan -DMYGL_SANITIZE=ON
 
 echo
