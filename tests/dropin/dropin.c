@@ -171,6 +171,27 @@ int main(void)
     printf("depthbuffer:raw %d %d %d %d %d %08lx\n", ok, w, h, bpv, depth != NULL, z);
     checks++;
 
+    printf("# OSMesaMakeCurrent again with a smaller buffer: OSMESA_WIDTH, OSMESA_HEIGHT, then GL_VIEWPORT\n");
+    GLubyte *small = malloc(20 * 10 * 4);
+    if (!small) return 1;
+    if (!OSMesaMakeCurrent(ctx, small, GL_UNSIGNED_BYTE, 20, 10)) {
+        fprintf(stderr, "second OSMesaMakeCurrent failed\n");
+        return 1;
+    }
+    GLint size[2];
+    OSMesaGetIntegerv(OSMESA_WIDTH, &size[0]);
+    OSMesaGetIntegerv(OSMESA_HEIGHT, &size[1]);
+    print_ints("osmesa-size", size, 2);
+    glGetIntegerv(GL_VIEWPORT, vp);
+    print_ints("viewport", vp, 4);
+    glViewport(0, 0, 20, 10);
+    glClearColor(0.0f, 1.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glFinish();
+    printf("small-buffer:raw %02x %02x %02x %02x\n", small[0], small[1], small[2], small[3]);
+    checks++;
+    print_matrix("modelview-after-rebind", GL_MODELVIEW_MATRIX);
+
     printf("# OSMesaPixelStore(OSMESA_Y_UP, 0), then OSMESA_Y_UP\n");
     OSMesaPixelStore(OSMESA_Y_UP, 0);
     GLint yup = -1;
@@ -178,6 +199,7 @@ int main(void)
     print_ints("y-up", &yup, 1);
 
     OSMesaDestroyContext(ctx);
+    free(small);
     free(readback);
     free(buffer);
     printf("summary an ordinary OSMesa program's %d outputs\n", checks);
