@@ -16,6 +16,7 @@
 #include "framebuffer/framebuffer.h"
 #include "vertex/vertex.h"
 #include "vertex/draw.h"
+#include "vertex/arrays.h"
 #include "rasterize/span.h"
 
 /* One matrix stack (modelview, projection, or one texture unit's). */
@@ -106,6 +107,7 @@ struct gl_context {
     struct pixel_store pack, unpack;
     struct current_attribs current;   /* glColor, glNormal, glTexCoord... */
     struct immediate immediate;       /* glBegin/glEnd vertices waiting to be drawn */
+    struct client_arrays arrays;      /* vertex arrays (client state) */
     struct draw_state draw;           /* derived per draw */
     struct span *span;                /* scratch: the fragments being shaded */
 };

@@ -42,7 +42,7 @@ GLAPI GLboolean GLAPIENTRY glIsEnabled(GLenum cap)
     if (!context_outside_begin_end(ctx))
         return GL_FALSE;
     bool *flag = capability(ctx, cap);
-    if (!flag) {
+    if (!flag && !arrays_capability(ctx, cap, &flag)) {   /* client arrays answer glIsEnabled too */
         gl_error(ctx, GL_INVALID_ENUM);
         return GL_FALSE;
     }

@@ -9,7 +9,9 @@
 #include <math.h>
 #include <string.h>
 
-enum value_kind { KIND_INT, KIND_FLOAT, KIND_COLOR, KIND_DOUBLE };
+/* KIND_SCALED: converted to integers like a colour, (GLint)(2147483647.0 * x), which Mesa also
+ * applies to matrices (an identity reads back 0x7fffffff). */
+enum value_kind { KIND_INT, KIND_FLOAT, KIND_SCALED, KIND_DOUBLE };
 
 struct state_values {
     enum value_kind kind;
@@ -38,6 +40,19 @@ static void put_floats(struct state_values *s, enum value_kind kind, int n, cons
         s->v[i] = v[i];
 }
 
+static const struct gl_matrix *stack_top_const(const struct matrix_stack *st)
+{
+    return &st->stack[st->depth];
+}
+
+static void put_matrix(struct state_values *s, const GLfloat *m, bool transpose)
+{
+    s->kind = KIND_SCALED;
+    s->count = 16;
+    for (int i = 0; i < 16; i++)
+        s->v[i] = transpose ? m[(i % 4) * 4 + i / 4] : m[i];
+}
+
 static const struct matrix_stack *texture_stack(const struct gl_context *ctx)
 {
     return &ctx->transform.texture[ctx->transform.active_texture];
@@ -51,9 +66,12 @@ static bool fetch_state(const struct gl_context *ctx, GLenum pname, struct state
     switch (pname) {
     /* Transform */
     case GL_MATRIX_MODE:                 put_int(s, (GLint)t->matrix_mode); return true;
-    case GL_MODELVIEW_MATRIX:            put_floats(s, KIND_FLOAT, 16, t->modelview.stack[t->modelview.depth].m); return true;
-    case GL_PROJECTION_MATRIX:           put_floats(s, KIND_FLOAT, 16, t->projection.stack[t->projection.depth].m); return true;
-    case GL_TEXTURE_MATRIX:              put_floats(s, KIND_FLOAT, 16, texture_stack(ctx)->stack[texture_stack(ctx)->depth].m); return true;
+    case GL_MODELVIEW_MATRIX:            put_matrix(s, stack_top_const(&t->modelview)->m, false); return true;
+    case GL_PROJECTION_MATRIX:           put_matrix(s, stack_top_const(&t->projection)->m, false); return true;
+    case GL_TEXTURE_MATRIX:              put_matrix(s, stack_top_const(texture_stack(ctx))->m, false); return true;
+    case GL_TRANSPOSE_MODELVIEW_MATRIX:  put_matrix(s, stack_top_const(&t->modelview)->m, true); return true;
+    case GL_TRANSPOSE_PROJECTION_MATRIX: put_matrix(s, stack_top_const(&t->projection)->m, true); return true;
+    case GL_TRANSPOSE_TEXTURE_MATRIX:    put_matrix(s, stack_top_const(texture_stack(ctx))->m, true); return true;
     case GL_MODELVIEW_STACK_DEPTH:       put_int(s, t->modelview.depth + 1); return true;
     case GL_PROJECTION_STACK_DEPTH:      put_int(s, t->projection.depth + 1); return true;
     case GL_TEXTURE_STACK_DEPTH:         put_int(s, texture_stack(ctx)->depth + 1); return true;
@@ -81,7 +99,7 @@ static bool fetch_state(const struct gl_context *ctx, GLenum pname, struct state
     case GL_CLAMP_VERTEX_COLOR:  put_int(s, (GLint)ctx->fragment.clamp_vertex_color); return true;
     case GL_CLAMP_FRAGMENT_COLOR: put_int(s, (GLint)ctx->fragment.clamp_fragment_color); return true;
     case GL_CLAMP_READ_COLOR:    put_int(s, (GLint)ctx->fragment.clamp_read_color); return true;
-    case GL_COLOR_CLEAR_VALUE:   put_floats(s, KIND_COLOR, 4, ctx->clear.color); return true;
+    case GL_COLOR_CLEAR_VALUE:   put_floats(s, KIND_SCALED, 4, ctx->clear.color); return true;
     case GL_DEPTH_CLEAR_VALUE:
         s->kind = KIND_DOUBLE;
         s->count = 1;
@@ -89,7 +107,7 @@ static bool fetch_state(const struct gl_context *ctx, GLenum pname, struct state
         return true;
 
     /* Current attributes */
-    case GL_CURRENT_COLOR:          put_floats(s, KIND_COLOR, 4, ctx->current.color); return true;
+    case GL_CURRENT_COLOR:          put_floats(s, KIND_SCALED, 4, ctx->current.color); return true;
     case GL_CURRENT_NORMAL:         put_floats(s, KIND_FLOAT, 3, ctx->current.normal); return true;
     case GL_CURRENT_TEXTURE_COORDS: put_floats(s, KIND_FLOAT, 4, ctx->current.texcoord[ctx->transform.active_texture]); return true;
 
@@ -142,8 +160,15 @@ static bool fetch_state(const struct gl_context *ctx, GLenum pname, struct state
     case GL_UNPACK_IMAGE_HEIGHT: put_int(s, ctx->unpack.image_height); return true;
     case GL_UNPACK_SKIP_IMAGES: put_int(s, ctx->unpack.skip_images); return true;
     default:
-        return false;
+        break;
     }
+    /* Vertex-array client state. */
+    GLint array_value;
+    if (arrays_get(ctx, pname, &array_value)) {
+        put_int(s, array_value);
+        return true;
+    }
+    return false;
 }
 
 /* Shared prologue: NULL destination and Begin/End checks, then the lookup. */
@@ -164,11 +189,14 @@ static GLint to_int(enum value_kind kind, double v)
     switch (kind) {
     case KIND_INT:
         return (GLint)v;
-    case KIND_COLOR:
-        /* Mesa's FLOAT_TO_INT: (GLint)(2147483647.0 * x), x clamped to [-1, 1]. */
-        if (v > 1.0) v = 1.0;
-        if (v < -1.0) v = -1.0;
-        return (GLint)(2147483647.0 * v);
+    case KIND_SCALED: {
+        /* Mesa's FLOAT_TO_INT: (GLint)(2147483647.0 * x), unclamped; out of range the x86
+         * conversion yields INT_MIN, reproduced here without undefined behaviour. */
+        const double t = 2147483647.0 * (double)(float)v;
+        if (!(t > -2147483649.0 && t < 2147483648.0))
+            return (GLint)-2147483647 - 1;
+        return (GLint)t;
+    }
     default:
         if (!(v == v)) return 0;
         if (v >= 2147483647.0) return 2147483647;

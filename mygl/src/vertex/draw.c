@@ -71,8 +71,10 @@ static void draw_triangles_of(const struct tri_sink *s, GLenum mode, const struc
     case GL_QUADS: {
         /* llvmpipe's diagonal depends on the path (llvmpipe-facts §8 item 4): a smooth draw with no
          * vertex outside the volume goes through the rectangle fallback, (v0,v1,v2) (v0,v2,v3);
-         * flat shading or any clipped vertex in the draw decomposes as (v0,v1,v3) (v1,v2,v3). */
-        const bool decompose = s->ctx->polygon.shade_model == GL_FLAT || any_clipped(v, n - n % 4);
+         * an indexed draw, flat shading or any clipped vertex in the draw decomposes as
+         * (v0,v1,v3) (v1,v2,v3). */
+        const bool decompose = s->ctx->draw.indexed || s->ctx->polygon.shade_model == GL_FLAT ||
+                               any_clipped(v, n - n % 4);
         for (int i = 3; i < n; i += 4) {
             const struct vertex *q = &v[i - 3];
             if (decompose) {

@@ -22,6 +22,7 @@ struct draw_state {
     struct viewport_xform vp;
     unsigned vary_mask;        /* VARYMASK_* of the varyings this draw produces */
     bool two_sided;            /* back-facing triangles take the BCOLOR slots */
+    bool indexed;              /* an indexed draw (glDrawElements): quads always decompose */
 };
 
 void draw_prims(struct gl_context *ctx, struct vertex *verts, int count,

@@ -6,6 +6,7 @@
  */
 #include "context/context.h"
 #include "vertex/draw.h"
+#include "vertex/attrib_convert.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -95,8 +96,18 @@ void immediate_flush(struct gl_context *ctx)
     im->count = 0;
 }
 
-/* Append a vertex with the current attributes (only meaningful inside glBegin/glEnd). */
-static void emit_vertex(struct gl_context *ctx, GLfloat x, GLfloat y, GLfloat z, GLfloat w)
+void immediate_fill_vertex(struct vertex *v, const struct current_attribs *cur, const GLfloat pos[4])
+{
+    memcpy(v->obj, pos, sizeof(v->obj));
+    memcpy(v->color, cur->color, sizeof(v->color));
+    memcpy(v->secondary_color, cur->secondary_color, sizeof(v->secondary_color));
+    memcpy(v->normal, cur->normal, sizeof(v->normal));
+    memcpy(v->texcoord, cur->texcoord, sizeof(v->texcoord));
+    v->fog_coord = cur->fog_coord;
+    v->edge_flag = cur->edge_flag;
+}
+
+void immediate_emit_vertex(struct gl_context *ctx, GLfloat x, GLfloat y, GLfloat z, GLfloat w)
 {
     struct immediate *im = &ctx->immediate;
     if (!im->inside)
@@ -111,35 +122,25 @@ static void emit_vertex(struct gl_context *ctx, GLfloat x, GLfloat y, GLfloat z,
         im->verts = v;
         im->capacity = cap;
     }
-    struct vertex *v = &im->verts[im->count++];
-    const struct current_attribs *cur = &ctx->current;
-    v->obj[0] = x;
-    v->obj[1] = y;
-    v->obj[2] = z;
-    v->obj[3] = w;
-    memcpy(v->color, cur->color, sizeof(v->color));
-    memcpy(v->secondary_color, cur->secondary_color, sizeof(v->secondary_color));
-    memcpy(v->normal, cur->normal, sizeof(v->normal));
-    memcpy(v->texcoord, cur->texcoord, sizeof(v->texcoord));
-    v->fog_coord = cur->fog_coord;
-    v->edge_flag = cur->edge_flag;
+    const GLfloat pos[4] = { x, y, z, w };
+    immediate_fill_vertex(&im->verts[im->count++], &ctx->current, pos);
 }
 
 /* ---- glVertex ---------------------------------------------------------------------------- */
 
 #define VERTEX_FAMILY(suffix, type)                                                                   \
     GLAPI void GLAPIENTRY glVertex2##suffix(type x, type y)                                           \
-    { GET_CONTEXT(ctx); emit_vertex(ctx, (GLfloat)x, (GLfloat)y, 0.0f, 1.0f); }                       \
+    { GET_CONTEXT(ctx); immediate_emit_vertex(ctx, (GLfloat)x, (GLfloat)y, 0.0f, 1.0f); }                       \
     GLAPI void GLAPIENTRY glVertex3##suffix(type x, type y, type z)                                   \
-    { GET_CONTEXT(ctx); emit_vertex(ctx, (GLfloat)x, (GLfloat)y, (GLfloat)z, 1.0f); }                 \
+    { GET_CONTEXT(ctx); immediate_emit_vertex(ctx, (GLfloat)x, (GLfloat)y, (GLfloat)z, 1.0f); }                 \
     GLAPI void GLAPIENTRY glVertex4##suffix(type x, type y, type z, type w)                           \
-    { GET_CONTEXT(ctx); emit_vertex(ctx, (GLfloat)x, (GLfloat)y, (GLfloat)z, (GLfloat)w); }           \
+    { GET_CONTEXT(ctx); immediate_emit_vertex(ctx, (GLfloat)x, (GLfloat)y, (GLfloat)z, (GLfloat)w); }           \
     GLAPI void GLAPIENTRY glVertex2##suffix##v(const type *v)                                         \
-    { GET_CONTEXT(ctx); if (v) emit_vertex(ctx, (GLfloat)v[0], (GLfloat)v[1], 0.0f, 1.0f); }          \
+    { GET_CONTEXT(ctx); if (v) immediate_emit_vertex(ctx, (GLfloat)v[0], (GLfloat)v[1], 0.0f, 1.0f); }          \
     GLAPI void GLAPIENTRY glVertex3##suffix##v(const type *v)                                         \
-    { GET_CONTEXT(ctx); if (v) emit_vertex(ctx, (GLfloat)v[0], (GLfloat)v[1], (GLfloat)v[2], 1.0f); } \
+    { GET_CONTEXT(ctx); if (v) immediate_emit_vertex(ctx, (GLfloat)v[0], (GLfloat)v[1], (GLfloat)v[2], 1.0f); } \
     GLAPI void GLAPIENTRY glVertex4##suffix##v(const type *v)                                         \
-    { GET_CONTEXT(ctx); if (v) emit_vertex(ctx, (GLfloat)v[0], (GLfloat)v[1], (GLfloat)v[2], (GLfloat)v[3]); }
+    { GET_CONTEXT(ctx); if (v) immediate_emit_vertex(ctx, (GLfloat)v[0], (GLfloat)v[1], (GLfloat)v[2], (GLfloat)v[3]); }
 
 VERTEX_FAMILY(s, GLshort)
 VERTEX_FAMILY(i, GLint)
@@ -147,19 +148,6 @@ VERTEX_FAMILY(f, GLfloat)
 VERTEX_FAMILY(d, GLdouble)
 
 /* ---- glColor ----------------------------------------------------------------------------- */
-
-/* Integer colour components map to [0,1] (unsigned) or [-1,1] (signed) with Mesa's exact
- * expressions (main/macros.h), confirmed against OSMesa for every ubyte/byte value and samples of the
- * others: unsigned byte divides by 255 (Mesa's table), signed types use (2c + 1) / (2^b - 1), and the
- * 32-bit ones go through a double constant. */
-static inline GLfloat ub_to_float(GLubyte c) { return (GLfloat)c / 255.0f; }
-static inline GLfloat us_to_float(GLushort c) { return (GLfloat)c * (1.0f / 65535.0f); }
-static inline GLfloat ui_to_float(GLuint c) { return (GLfloat)(c * (1.0f / 4294967295.0)); }
-static inline GLfloat b_to_float(GLbyte c) { return (2.0f * c + 1.0f) * (1.0f / 255.0f); }
-static inline GLfloat s_to_float(GLshort c) { return (2.0f * c + 1.0f) * (1.0f / 65535.0f); }
-static inline GLfloat i_to_float(GLint c) { return (GLfloat)((2.0f * c + 1.0f) * (1.0f / 4294967294.0)); }
-static inline GLfloat f_to_float(GLfloat c) { return c; }
-static inline GLfloat d_to_float(GLdouble c) { return (GLfloat)c; }
 
 static void set_color(struct gl_context *ctx, GLfloat r, GLfloat g, GLfloat b, GLfloat a)
 {

@@ -90,6 +90,10 @@ struct gl_context;
 /* Draw everything the immediate buffer holds (no-op if empty). */
 void immediate_flush(struct gl_context *ctx);
 void immediate_init(struct immediate *im);
+/* Append a vertex with the current attributes (inside glBegin/glEnd only). */
+void immediate_emit_vertex(struct gl_context *ctx, GLfloat x, GLfloat y, GLfloat z, GLfloat w);
+/* Fill a pipeline vertex's inputs from attribute values and a position. */
+void immediate_fill_vertex(struct vertex *v, const struct current_attribs *cur, const GLfloat pos[4]);
 void immediate_free(struct immediate *im);
 
 #endif

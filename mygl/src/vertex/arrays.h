@@ -1,0 +1,54 @@
+/*
+ * arrays.h — client-side vertex arrays (GL 1.1 §2.8) and the client attribute stack.
+ *
+ *   arrays_fetch_vertex  — one array element into a pipeline vertex (inputs only)
+ *   glVertexPointer ... glInterleavedArrays, glArrayElement, glDrawArrays, glDrawElements,
+ *   glDrawRangeElements, glMultiDrawArrays/Elements, glEnable/DisableClientState,
+ *   glPush/PopClientAttrib, glGetPointerv (arrays.c, client_attrib.c)
+ */
+#ifndef MYGL_ARRAYS_H
+#define MYGL_ARRAYS_H
+
+#include <GL/gl.h>
+#include <stdbool.h>
+
+#include "config.h"
+
+struct client_array {
+    bool enabled;
+    GLint size;            /* components */
+    GLenum type;
+    GLsizei stride;        /* as given (0 = tightly packed) */
+    const GLvoid *pointer;
+};
+
+/* Which array is which. */
+enum {
+    ARRAY_VERTEX,
+    ARRAY_NORMAL,
+    ARRAY_COLOR,
+    ARRAY_SECONDARY_COLOR,
+    ARRAY_FOG_COORD,
+    ARRAY_INDEX,
+    ARRAY_EDGE_FLAG,
+    ARRAY_TEXCOORD0,
+    ARRAY_COUNT = ARRAY_TEXCOORD0 + MYGL_MAX_TEXTURE_UNITS
+};
+
+struct client_arrays {
+    struct client_array a[ARRAY_COUNT];
+    GLint client_active_texture;     /* glClientActiveTexture unit index */
+};
+
+struct gl_context;
+struct vertex;
+
+void arrays_init(struct client_arrays *arrays);
+
+/* True if `cap` names a client array; *enabled then points at its flag. */
+bool arrays_capability(struct gl_context *ctx, GLenum cap, bool **enabled);
+
+/* State queries for GL_*_ARRAY_SIZE/TYPE/STRIDE and friends; false if pname is not one. */
+bool arrays_get(const struct gl_context *ctx, GLenum pname, GLint *value);
+
+#endif
