@@ -1,0 +1,2 @@
+# Developer tools: each in a folder of its own.
+add_subdirectory(compare)
