@@ -1,0 +1,15 @@
+# check_links.cmake — scene-runner-mygl must load libmygl and none of Mesa's libGL, libOSMesa or libGLU.
+# (OpenImageIO pulls in glvnd's libGLX/libGLdispatch, which define no gl* entry points; they are allowed.)
+# Usage: cmake -DEXE=... -P check_links.cmake
+execute_process(COMMAND ldd ${EXE} OUTPUT_VARIABLE _ldd RESULT_VARIABLE _rc)
+if(NOT _rc EQUAL 0)
+  message(FATAL_ERROR "ldd ${EXE} failed (${_rc})")
+endif()
+if(NOT _ldd MATCHES "libmygl\\.so")
+  message(FATAL_ERROR "${EXE} does not load libmygl:\n${_ldd}")
+endif()
+foreach(_lib "libOSMesa\\.so" "libGL\\.so" "libGLU\\.so" "libOpenGL\\.so")
+  if(_ldd MATCHES "${_lib}")
+    message(FATAL_ERROR "${EXE} loads a system GL library (${_lib}):\n${_ldd}")
+  endif()
+endforeach()
