@@ -12,6 +12,7 @@
 #include <stdint.h>
 
 #include "config.h"
+#include "context/pixel_store.h"
 #include "state/matrix.h"
 #include "framebuffer/framebuffer.h"
 #include "vertex/vertex.h"
@@ -68,18 +69,6 @@ struct clear_state {
     GLdouble depth;
 };
 
-/* glPixelStore state. */
-struct pixel_store {
-    GLint alignment;
-    GLint row_length;
-    GLint skip_pixels;
-    GLint skip_rows;
-    GLint image_height;
-    GLint skip_images;
-    GLboolean swap_bytes;
-    GLboolean lsb_first;
-};
-
 /* What the OSMesa API bound the context to. */
 struct osmesa_binding {
     GLenum format;                 /* OSMESA_RGBA, ... as created */
@@ -108,6 +97,7 @@ struct gl_context {
     struct current_attribs current;   /* glColor, glNormal, glTexCoord... */
     struct immediate immediate;       /* glBegin/glEnd vertices waiting to be drawn */
     struct client_arrays arrays;      /* vertex arrays (client state) */
+    struct client_attrib_stack client_attrib;
     struct draw_state draw;           /* derived per draw */
     struct span *span;                /* scratch: the fragments being shaded */
 };

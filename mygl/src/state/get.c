@@ -141,6 +141,7 @@ static bool fetch_state(const struct gl_context *ctx, GLenum pname, struct state
     case GL_MAX_ATTRIB_STACK_DEPTH:  put_int(s, MYGL_MAX_ATTRIB_STACK_DEPTH); return true;
     case GL_MAX_CLIENT_ATTRIB_STACK_DEPTH: put_int(s, MYGL_MAX_CLIENT_ATTRIB_STACK_DEPTH); return true;
     case GL_MAX_NAME_STACK_DEPTH:    put_int(s, MYGL_MAX_NAME_STACK_DEPTH); return true;
+    case GL_CLIENT_ATTRIB_STACK_DEPTH: put_int(s, ctx->client_attrib.depth); return true;
 
     /* Pixel store */
     case GL_PACK_ALIGNMENT:     put_int(s, ctx->pack.alignment); return true;

@@ -40,6 +40,20 @@ struct client_arrays {
     GLint client_active_texture;     /* glClientActiveTexture unit index */
 };
 
+/* glPushClientAttrib's stack; the pixel-store structs are the context's own type. */
+#include "context/pixel_store.h"
+
+struct client_attrib_entry {
+    GLbitfield mask;
+    struct pixel_store pack, unpack;
+    struct client_arrays arrays;
+};
+
+struct client_attrib_stack {
+    struct client_attrib_entry entries[MYGL_MAX_CLIENT_ATTRIB_STACK_DEPTH];
+    int depth;
+};
+
 struct gl_context;
 struct vertex;
 
