@@ -70,6 +70,7 @@ struct gl_context *context_create(void)
 
     immediate_init(&ctx->immediate);
     arrays_init(&ctx->arrays);
+    feedback_init(&ctx->feedback);
     ctx->osmesa.y_up = true;
     return ctx;
 }

@@ -18,6 +18,7 @@
 #include "vertex/vertex.h"
 #include "vertex/draw.h"
 #include "vertex/arrays.h"
+#include "feedback/feedback.h"
 #include "rasterize/span.h"
 
 /* One matrix stack (modelview, projection, or one texture unit's). */
@@ -98,6 +99,7 @@ struct gl_context {
     struct immediate immediate;       /* glBegin/glEnd vertices waiting to be drawn */
     struct client_arrays arrays;      /* vertex arrays (client state) */
     struct client_attrib_stack client_attrib;
+    struct feedback_state feedback;   /* glRenderMode, feedback and selection */
     struct draw_state draw;           /* derived per draw */
     struct span *span;                /* scratch: the fragments being shaded */
 };

@@ -143,6 +143,13 @@ static bool fetch_state(const struct gl_context *ctx, GLenum pname, struct state
     case GL_MAX_NAME_STACK_DEPTH:    put_int(s, MYGL_MAX_NAME_STACK_DEPTH); return true;
     case GL_CLIENT_ATTRIB_STACK_DEPTH: put_int(s, ctx->client_attrib.depth); return true;
 
+    /* Feedback and selection */
+    case GL_RENDER_MODE:            put_int(s, (GLint)ctx->feedback.render_mode); return true;
+    case GL_FEEDBACK_BUFFER_SIZE:   put_int(s, ctx->feedback.size); return true;
+    case GL_FEEDBACK_BUFFER_TYPE:   put_int(s, (GLint)ctx->feedback.type); return true;
+    case GL_SELECTION_BUFFER_SIZE:  put_int(s, ctx->feedback.select_size); return true;
+    case GL_NAME_STACK_DEPTH:       put_int(s, (GLint)ctx->feedback.name_depth); return true;
+
     /* Pixel store */
     case GL_PACK_ALIGNMENT:     put_int(s, ctx->pack.alignment); return true;
     case GL_PACK_ROW_LENGTH:    put_int(s, ctx->pack.row_length); return true;

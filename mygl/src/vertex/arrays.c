@@ -475,6 +475,8 @@ GLAPI void GLAPIENTRY glGetPointerv(GLenum pname, GLvoid **params)
     case GL_INDEX_ARRAY_POINTER: i = ARRAY_INDEX; break;
     case GL_EDGE_FLAG_ARRAY_POINTER: i = ARRAY_EDGE_FLAG; break;
     case GL_TEXTURE_COORD_ARRAY_POINTER: i = ARRAY_TEXCOORD0 + ar->client_active_texture; break;
+    case GL_FEEDBACK_BUFFER_POINTER: *params = ctx->feedback.buffer; return;
+    case GL_SELECTION_BUFFER_POINTER: *params = ctx->feedback.select_buffer; return;
     default:
         gl_error(ctx, GL_INVALID_ENUM);
         return;

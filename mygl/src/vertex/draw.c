@@ -9,6 +9,7 @@
 #include "context/context.h"
 #include "rasterize/triangle.h"
 #include "vertex/vertex_stage.h"
+#include "feedback/feedback.h"
 
 #include <math.h>
 
@@ -16,13 +17,23 @@ struct tri_sink {
     struct gl_context *ctx;
 };
 
+/* A triangle after clipping: rasterised, or reported in feedback/selection mode. */
+static void output_triangle(const struct tri_sink *s, const struct vertex *a, const struct vertex *b,
+                            const struct vertex *c, const struct vertex *provoking)
+{
+    if (s->ctx->feedback.render_mode == GL_RENDER)
+        raster_triangle(s->ctx, a, b, c, provoking);
+    else
+        feedback_triangle(s->ctx, a, b, c);
+}
+
 /* One triangle in setup order; the provoking (flat-shading) vertex is the last one. */
 static void emit_triangle(const struct tri_sink *s, const struct vertex *a, const struct vertex *b,
                           const struct vertex *c)
 {
     const unsigned or_mask = a->clipmask | b->clipmask | c->clipmask;
     if (or_mask == 0) {
-        raster_triangle(s->ctx, a, b, c, c);
+        output_triangle(s, a, b, c, c);
         return;
     }
     if (a->clipmask & b->clipmask & c->clipmask)
@@ -33,7 +44,7 @@ static void emit_triangle(const struct tri_sink *s, const struct vertex *a, cons
     /* The clipped polygon goes out as the fan (p[i-1], p[i], p[0]); flat shading keeps the original
      * provoking vertex's colour. */
     for (int i = 2; i < n; i++)
-        raster_triangle(s->ctx, poly[i - 1], poly[i], poly[0], c);
+        output_triangle(s, poly[i - 1], poly[i], poly[0], c);
 }
 
 static bool any_clipped(const struct vertex *v, int count)
@@ -42,6 +53,14 @@ static bool any_clipped(const struct vertex *v, int count)
         if (v[i].clipmask)
             return true;
     return false;
+}
+
+/* llvmpipe sends a draw through the draw module's pipeline (instead of straight to setup) when a
+ * vertex needs clipping or when feedback/selection is on; the order of some decompositions depends
+ * on it. */
+static bool uses_draw_pipeline(const struct gl_context *ctx, const struct vertex *v, int count)
+{
+    return ctx->feedback.render_mode != GL_RENDER || any_clipped(v, count);
 }
 
 static void draw_triangles_of(const struct tri_sink *s, GLenum mode, const struct vertex *v, int n)
@@ -74,7 +93,7 @@ static void draw_triangles_of(const struct tri_sink *s, GLenum mode, const struc
          * an indexed draw, flat shading or any clipped vertex in the draw decomposes as
          * (v0,v1,v3) (v1,v2,v3). */
         const bool decompose = s->ctx->draw.indexed || s->ctx->polygon.shade_model == GL_FLAT ||
-                               any_clipped(v, n - n % 4);
+                               uses_draw_pipeline(s->ctx, v, n - n % 4);
         for (int i = 3; i < n; i += 4) {
             const struct vertex *q = &v[i - 3];
             if (decompose) {
@@ -90,7 +109,7 @@ static void draw_triangles_of(const struct tri_sink *s, GLenum mode, const struc
     case GL_QUAD_STRIP: {
         /* Both paths make the same two triangles per quad, but the draw pipeline (taken when a
          * vertex of the draw needs clipping) emits them in the other order. */
-        const bool pipeline = any_clipped(v, n);
+        const bool pipeline = uses_draw_pipeline(s->ctx, v, n);
         for (int i = 3; i < n; i += 2) {
             if (pipeline) {
                 emit_triangle(s, &v[i - 1], &v[i - 3], &v[i]);
@@ -116,7 +135,9 @@ void draw_prims(struct gl_context *ctx, struct vertex *verts, int count,
     vertex_stage_prepare(ctx);
     vertex_stage_run(ctx, verts, count);
     const struct tri_sink sink = { ctx };
-    for (int p = 0; p < prim_count; p++)
+    for (int p = 0; p < prim_count; p++) {
+        feedback_new_primitive(ctx);
         draw_triangles_of(&sink, prims[p].mode, verts + prims[p].start, prims[p].count);
+    }
     ctx->fb_needs_flush = true;
 }
