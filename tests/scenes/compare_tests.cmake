@@ -2,8 +2,9 @@
 set(_fx ${CMAKE_CURRENT_BINARY_DIR}/compare-fixtures)
 add_test(NAME compare_fixtures COMMAND ${CMAKE_COMMAND} -E make_directory ${_fx})
 add_test(NAME compare_fixtures_write COMMAND mygl-compare-fixtures ${_fx})
-set_tests_properties(compare_fixtures PROPERTIES FIXTURES_SETUP compare_fx_dir)
-set_tests_properties(compare_fixtures_write PROPERTIES FIXTURES_REQUIRED compare_fx_dir FIXTURES_SETUP compare_fx)
+set_tests_properties(compare_fixtures PROPERTIES FIXTURES_SETUP compare_fx_dir LABELS compare)
+set_tests_properties(compare_fixtures_write PROPERTIES FIXTURES_REQUIRED compare_fx_dir FIXTURES_SETUP compare_fx
+                     LABELS compare)
 
 # name, expected exit code, regex the output must match, then the arguments.
 function(compare_test name code regex)
