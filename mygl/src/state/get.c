@@ -40,6 +40,12 @@ static void put_floats(struct state_values *s, enum value_kind kind, int n, cons
         s->v[i] = v[i];
 }
 
+/* GL_CLAMP_FRAGMENT_COLOR: TRUE, or FIXED_ONLY with a fixed-point colour buffer (all of mygl's so far). */
+static bool fragment_colors_clamped(const struct gl_context *ctx)
+{
+    return ctx->fragment.clamp_fragment_color != GL_FALSE;
+}
+
 static const struct gl_matrix *stack_top_const(const struct matrix_stack *st)
 {
     return &st->stack[st->depth];
@@ -80,7 +86,8 @@ static bool fetch_state(const struct gl_context *ctx, GLenum pname, struct state
     case GL_MAX_TEXTURE_STACK_DEPTH:     put_int(s, MYGL_MAX_TEXTURE_STACK_DEPTH); return true;
     case GL_VIEWPORT:                    put_ints(s, 4, t->viewport); return true;
     case GL_DEPTH_RANGE:
-        s->kind = KIND_DOUBLE;
+        /* Depth values read back as integers are scaled like colours (Mesa: FLOAT_TO_INT). */
+        s->kind = KIND_SCALED;
         s->count = 2;
         s->v[0] = t->depth_range[0];
         s->v[1] = t->depth_range[1];
@@ -99,9 +106,19 @@ static bool fetch_state(const struct gl_context *ctx, GLenum pname, struct state
     case GL_CLAMP_VERTEX_COLOR:  put_int(s, (GLint)ctx->fragment.clamp_vertex_color); return true;
     case GL_CLAMP_FRAGMENT_COLOR: put_int(s, (GLint)ctx->fragment.clamp_fragment_color); return true;
     case GL_CLAMP_READ_COLOR:    put_int(s, (GLint)ctx->fragment.clamp_read_color); return true;
-    case GL_COLOR_CLEAR_VALUE:   put_floats(s, KIND_SCALED, 4, ctx->clear.color); return true;
+    case GL_COLOR_CLEAR_VALUE: {
+        /* Stored unclamped; read back clamped while fragment colours are clamped (Mesa's get.c). */
+        GLfloat c[4];
+        for (int i = 0; i < 4; i++) {
+            c[i] = ctx->clear.color[i];
+            if (fragment_colors_clamped(ctx))
+                c[i] = c[i] > 0.0f ? (c[i] < 1.0f ? c[i] : 1.0f) : 0.0f;
+        }
+        put_floats(s, KIND_SCALED, 4, c);
+        return true;
+    }
     case GL_DEPTH_CLEAR_VALUE:
-        s->kind = KIND_DOUBLE;
+        s->kind = KIND_SCALED;
         s->count = 1;
         s->v[0] = ctx->clear.depth;
         return true;

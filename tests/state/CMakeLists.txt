@@ -1,0 +1,12 @@
+# state_vs_osmesa: state queries (glGet* in every type, glIsEnabled) and glReadPixels layouts, one source
+# built for mygl and for OSMesa, outputs compared.
+include(${CMAKE_CURRENT_SOURCE_DIR}/../matrix/dual_build.cmake)
+
+mygl_tests_reference_exe(state_dump_osmesa state_dump.c)
+mygl_tests_add_determinism(state_dump_osmesa_runs state_dump state_dump_osmesa)
+if(MYGL_TESTS_HAVE_MYGL)
+  mygl_tests_mygl_exe(state_dump_mygl state_dump.c)
+  mygl_tests_add_comparison(state_vs_osmesa state_dump state_dump_osmesa state_dump_mygl)
+else()
+  mygl_tests_placeholder(state_vs_osmesa)
+endif()
