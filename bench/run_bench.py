@@ -21,7 +21,7 @@ Configurations: OSMesa with one thread (LP_NUM_THREADS=0) and with its default t
 GALLIUM_OVERRIDE_CPU_CAPS=sse4.1 (the pixels mygl matches); OSMesa with default threads and no override
 (labelled "native": how users run it); mygl with MYGL_NUM_THREADS=1 and with its default.
 The startup executable is timed from spawn to its first finished frame and to exit; peak memory is the
-child's ru_maxrss from wait4().  Python 3 standard library only; timings never decide pass/fail.
+child's VmHWM (/proc/self/status, printed by the child at its end).  Python 3 standard library only; timings never decide pass/fail.
 """
 import argparse
 import datetime
@@ -193,7 +193,9 @@ def time_workload(name, paths, configs, reps, min_time, log):
                 log("  %s %s: run failed (exit %d)" % (name, cfg, r["rc"]))
                 continue
             d = r["data"]
-            s = {"maxrss_kib": r["maxrss_kib"], "spawn_to_exit_ns": r["spawn_to_exit_ns"], "frames": d["frames"],
+            # peak memory: VmHWM read by the child at its end (wait4's ru_maxrss also counts this
+            # Python process's pages at spawn time, so it is kept only as a cross-check)
+            s = {"maxrss_kib": d.get("vmhwm_kib", r["maxrss_kib"]), "wait4_maxrss_kib": r["maxrss_kib"], "spawn_to_exit_ns": r["spawn_to_exit_ns"], "frames": d["frames"],
                  "ns_per_frame": d["ns_per_frame"], "first_frame_ns": d["first_frame_ns"],
                  "spawn_to_main_ns": d["t_main_ns"] - r["t_spawn_ns"],
                  "spawn_to_first_frame_ns": d["t_first_frame_done_ns"] - r["t_spawn_ns"],

@@ -18,7 +18,8 @@
  *
  * Output: one line of JSON on stdout:
  *   {"workload":..., "frames":N, "ns_per_frame":..., "first_frame_ns":..., "setup_ns":...,
- *    "context_ns":..., "t_main_ns":..., "t_first_frame_done_ns":..., "gl_error":"0x0000", "pixel":[r,g,b,a]}
+ *    "context_ns":..., "t_main_ns":..., "t_first_frame_done_ns":..., "gl_error":"0x0000", "pixel":[r,g,b,a],
+ *    "vmhwm_kib":peak RSS}
  * t_* are CLOCK_MONOTONIC (the clock Python's time.monotonic_ns() reads), so the driver can subtract the
  * moment it spawned the process.  Exit status 0 on success, 2 on a GL error, 1 on any other failure.
  */
@@ -91,6 +92,24 @@ static inline int bench_dump(const char *path, const void *buf, size_t bytes)
     return ok;
 }
 
+/* Peak resident set of this process image (VmHWM, KiB).  Measured in the child itself: the ru_maxrss the
+ * parent gets from wait4() also counts the parent's own pages at fork/vfork time. */
+static inline long bench_vmhwm_kib(void)
+{
+    char line[256];
+    long kib = -1;
+    FILE *f = fopen("/proc/self/status", "r");
+    if (!f)
+        return -1;
+    while (fgets(line, sizeof line, f))
+        if (!strncmp(line, "VmHWM:", 6)) {
+            kib = atol(line + 6);
+            break;
+        }
+    fclose(f);
+    return kib;
+}
+
 static inline int bench_main(const struct bench_workload *w, int argc, char **argv)
 {
     uint64_t t_main = bench_now_ns();
@@ -146,11 +165,12 @@ static inline int bench_main(const struct bench_workload *w, int argc, char **ar
         return 1;
     printf("{\"workload\":\"%s\",\"frames\":%ld,\"ns_per_frame\":%.1f,\"first_frame_ns\":%llu,"
            "\"setup_ns\":%llu,\"context_ns\":%llu,\"t_main_ns\":%llu,\"t_first_frame_done_ns\":%llu,"
-           "\"gl_error\":\"0x%04x\",\"pixel\":[%u,%u,%u,%u]}\n",
+           "\"gl_error\":\"0x%04x\",\"pixel\":[%u,%u,%u,%u],\"vmhwm_kib\":%ld}\n",
            w->name, n, n ? (double)(end - start) / (double)n : 0.0,
            (unsigned long long)(t_first - t_setup), (unsigned long long)(t_setup - t_ctx),
            (unsigned long long)(t_ctx - t_main), (unsigned long long)t_main, (unsigned long long)t_first,
-           (unsigned)err, bench_probe[0], bench_probe[1], bench_probe[2], bench_probe[3]);
+           (unsigned)err, bench_probe[0], bench_probe[1], bench_probe[2], bench_probe[3],
+           bench_vmhwm_kib());
     fflush(stdout);
     OSMesaMakeCurrent(NULL, NULL, GL_UNSIGNED_BYTE, 0, 0);
     OSMesaDestroyContext(ctx);
