@@ -30,13 +30,14 @@ static void init_pixel_store(struct pixel_store *p)
     p->alignment = 4;
 }
 
-struct gl_context *context_create(void)
+struct gl_context *context_create(struct gl_context *share)
 {
     struct gl_context *ctx = calloc(1, sizeof(*ctx));
     if (!ctx)
         return NULL;
     ctx->span = malloc(sizeof(*ctx->span));
-    if (!ctx->span) {
+    if (!ctx->span || !dlist_init(&ctx->dlist, share ? &share->dlist : NULL)) {
+        free(ctx->span);
         free(ctx);
         return NULL;
     }
@@ -80,6 +81,7 @@ void context_destroy(struct gl_context *ctx)
     if (!ctx)
         return;
     immediate_free(&ctx->immediate);
+    dlist_free(&ctx->dlist);
     framebuffer_free(&ctx->fb);
     free(ctx->osmesa.depth_copy);
     free(ctx->span);

@@ -19,6 +19,7 @@
 #include "vertex/draw.h"
 #include "vertex/arrays.h"
 #include "feedback/feedback.h"
+#include "dlist/dlist.h"
 #include "rasterize/span.h"
 
 /* One matrix stack (modelview, projection, or one texture unit's). */
@@ -100,6 +101,7 @@ struct gl_context {
     struct client_arrays arrays;      /* vertex arrays (client state) */
     struct client_attrib_stack client_attrib;
     struct feedback_state feedback;   /* glRenderMode, feedback and selection */
+    struct dlist_state dlist;         /* display lists */
     struct draw_state draw;           /* derived per draw */
     struct span *span;                /* scratch: the fragments being shaded */
 };
@@ -108,7 +110,8 @@ struct gl_context {
 struct gl_context *context_current(void);
 void context_set_current(struct gl_context *ctx);
 
-struct gl_context *context_create(void);
+/* A new context with OSMesa's defaults; display lists are shared with `share` if given. */
+struct gl_context *context_create(struct gl_context *share);
 void context_destroy(struct gl_context *ctx);
 
 /* Record an error; only the first one is kept until glGetError reads it. */

@@ -6,6 +6,9 @@
 #include "context/context.h"
 #include "framebuffer/present.h"
 
+/* The OSMesa API is exported directly (the gl* entry points are exported by the generated wrappers). */
+#define MYGL_EXPORT __attribute__((visibility("default")))
+
 #include <dlfcn.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -31,12 +34,11 @@ static bool format_is_known(GLenum format)
     }
 }
 
-GLAPI OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int *attribList, OSMesaContext sharelist)
+MYGL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int *attribList, OSMesaContext sharelist)
 {
     GLenum format = OSMESA_RGBA;
     int depth_bits = 0, stencil_bits = 0, accum_bits = 0;
     int major = 1, minor = 0;
-    (void)sharelist; /* there is nothing to share before display lists and textures exist */
 
     for (int i = 0; attribList && attribList[i]; i += 2) {
         const int value = attribList[i + 1];
@@ -83,7 +85,7 @@ GLAPI OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int *attribList,
     struct osmesa_context *c = calloc(1, sizeof(*c));
     if (!c)
         return NULL;
-    c->gl = context_create();
+    c->gl = context_create(sharelist ? sharelist->gl : NULL);
     if (!c->gl) {
         free(c);
         return NULL;
@@ -110,7 +112,7 @@ GLAPI OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int *attribList,
     return c;
 }
 
-GLAPI OSMesaContext GLAPIENTRY OSMesaCreateContextExt(GLenum format, GLint depthBits, GLint stencilBits,
+MYGL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContextExt(GLenum format, GLint depthBits, GLint stencilBits,
                                                       GLint accumBits, OSMesaContext sharelist)
 {
     const int attribs[] = {
@@ -124,12 +126,12 @@ GLAPI OSMesaContext GLAPIENTRY OSMesaCreateContextExt(GLenum format, GLint depth
     return OSMesaCreateContextAttribs(attribs, sharelist);
 }
 
-GLAPI OSMesaContext GLAPIENTRY OSMesaCreateContext(GLenum format, OSMesaContext sharelist)
+MYGL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContext(GLenum format, OSMesaContext sharelist)
 {
     return OSMesaCreateContextExt(format, 24, 8, 0, sharelist);
 }
 
-GLAPI void GLAPIENTRY OSMesaDestroyContext(OSMesaContext c)
+MYGL_EXPORT void GLAPIENTRY OSMesaDestroyContext(OSMesaContext c)
 {
     if (!c)
         return;
@@ -147,7 +149,7 @@ static bool format_type_supported(GLenum format, GLenum type)
     return format == OSMESA_RGBA || format == OSMESA_BGRA || format == OSMESA_ARGB || format == OSMESA_RGB;
 }
 
-GLAPI GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext c, void *buffer, GLenum type,
+MYGL_EXPORT GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext c, void *buffer, GLenum type,
                                              GLsizei width, GLsizei height)
 {
     if (!c && !buffer) {
@@ -194,7 +196,7 @@ GLAPI GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext c, void *buffer, GLen
     return GL_TRUE;
 }
 
-GLAPI OSMesaContext GLAPIENTRY OSMesaGetCurrentContext(void)
+MYGL_EXPORT OSMesaContext GLAPIENTRY OSMesaGetCurrentContext(void)
 {
     /* The OSMesa handle is found from the GL context it owns. */
     struct gl_context *ctx = context_current();
@@ -203,7 +205,7 @@ GLAPI OSMesaContext GLAPIENTRY OSMesaGetCurrentContext(void)
     return ctx->osmesa.handle;
 }
 
-GLAPI void GLAPIENTRY OSMesaPixelStore(GLint pname, GLint value)
+MYGL_EXPORT void GLAPIENTRY OSMesaPixelStore(GLint pname, GLint value)
 {
     GET_CONTEXT(ctx);
     switch (pname) {
@@ -223,7 +225,7 @@ GLAPI void GLAPIENTRY OSMesaPixelStore(GLint pname, GLint value)
     }
 }
 
-GLAPI void GLAPIENTRY OSMesaGetIntegerv(GLint pname, GLint *value)
+MYGL_EXPORT void GLAPIENTRY OSMesaGetIntegerv(GLint pname, GLint *value)
 {
     GET_CONTEXT(ctx);
     if (!value)
@@ -242,7 +244,7 @@ GLAPI void GLAPIENTRY OSMesaGetIntegerv(GLint pname, GLint *value)
     }
 }
 
-GLAPI GLboolean GLAPIENTRY OSMesaGetDepthBuffer(OSMesaContext c, GLint *width, GLint *height,
+MYGL_EXPORT GLboolean GLAPIENTRY OSMesaGetDepthBuffer(OSMesaContext c, GLint *width, GLint *height,
                                                 GLint *bytesPerValue, void **buffer)
 {
     if (!c || !width || !height || !bytesPerValue || !buffer)
@@ -266,7 +268,7 @@ GLAPI GLboolean GLAPIENTRY OSMesaGetDepthBuffer(OSMesaContext c, GLint *width, G
     return GL_TRUE;
 }
 
-GLAPI GLboolean GLAPIENTRY OSMesaGetColorBuffer(OSMesaContext c, GLint *width, GLint *height,
+MYGL_EXPORT GLboolean GLAPIENTRY OSMesaGetColorBuffer(OSMesaContext c, GLint *width, GLint *height,
                                                 GLint *format, void **buffer)
 {
     if (!c || !width || !height || !format || !buffer)
@@ -286,7 +288,7 @@ GLAPI GLboolean GLAPIENTRY OSMesaGetColorBuffer(OSMesaContext c, GLint *width, G
     return GL_TRUE;
 }
 
-GLAPI void GLAPIENTRY OSMesaColorClamp(GLboolean enable)
+MYGL_EXPORT void GLAPIENTRY OSMesaColorClamp(GLboolean enable)
 {
     GET_CONTEXT(ctx);
     /* OSMesa maps this onto glClampColor(GL_CLAMP_FRAGMENT_COLOR, enable ? GL_TRUE : GL_FIXED_ONLY). */
@@ -294,7 +296,7 @@ GLAPI void GLAPIENTRY OSMesaColorClamp(GLboolean enable)
     (void)ctx;
 }
 
-GLAPI void GLAPIENTRY OSMesaPostprocess(OSMesaContext osmesa, const char *filter, GLuint enable_value)
+MYGL_EXPORT void GLAPIENTRY OSMesaPostprocess(OSMesaContext osmesa, const char *filter, GLuint enable_value)
 {
     (void)osmesa;
     (void)enable_value;
@@ -304,7 +306,7 @@ GLAPI void GLAPIENTRY OSMesaPostprocess(OSMesaContext osmesa, const char *filter
 }
 
 /* Any gl*, glu* or OSMesa* entry point this library exports, found by name. */
-GLAPI OSMESAproc GLAPIENTRY OSMesaGetProcAddress(const char *funcName)
+MYGL_EXPORT OSMESAproc GLAPIENTRY OSMesaGetProcAddress(const char *funcName)
 {
     if (!funcName || (strncmp(funcName, "gl", 2) != 0 && strncmp(funcName, "OSMesa", 6) != 0))
         return NULL;

@@ -160,6 +160,12 @@ static bool fetch_state(const struct gl_context *ctx, GLenum pname, struct state
     case GL_MAX_NAME_STACK_DEPTH:    put_int(s, MYGL_MAX_NAME_STACK_DEPTH); return true;
     case GL_CLIENT_ATTRIB_STACK_DEPTH: put_int(s, ctx->client_attrib.depth); return true;
 
+    /* Display lists */
+    case GL_LIST_INDEX:      put_int(s, ctx->dlist.compiling ? (GLint)ctx->dlist.name : 0); return true;
+    case GL_LIST_MODE:       put_int(s, ctx->dlist.compiling ? (GLint)ctx->dlist.mode : 0); return true;
+    case GL_LIST_BASE:       put_int(s, (GLint)ctx->dlist.base); return true;
+    case GL_MAX_LIST_NESTING: put_int(s, MYGL_MAX_LIST_NESTING); return true;
+
     /* Feedback and selection */
     case GL_RENDER_MODE:            put_int(s, (GLint)ctx->feedback.render_mode); return true;
     case GL_FEEDBACK_BUFFER_SIZE:   put_int(s, ctx->feedback.size); return true;

@@ -9,6 +9,7 @@
 #include "context/context.h"
 #include "vertex/attrib_convert.h"
 #include "vertex/draw.h"
+#include "dlist/dlist.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -194,7 +195,7 @@ static void read_components(const struct client_array *arr, GLint index, int n, 
 }
 
 /* The attribute values of element `index` (current values where an array is disabled). */
-static void fetch_attribs(const struct gl_context *ctx, GLint index, struct current_attribs *cur, GLfloat pos[4])
+void arrays_fetch(const struct gl_context *ctx, GLint index, struct current_attribs *cur, GLfloat pos[4])
 {
     const struct client_arrays *ar = &ctx->arrays;
     *cur = ctx->current;
@@ -238,9 +239,15 @@ GLAPI void GLAPIENTRY glArrayElement(GLint i)
         gl_error(ctx, GL_INVALID_VALUE);
         return;
     }
+    if (ctx->dlist.compiling) {
+        /* Compiled as the vertex it produces (GL 1.5 §5.4). */
+        dlist_compile_array_draw(ctx, (GLenum)-1, 1, NULL, i);
+        if (ctx->dlist.mode == GL_COMPILE)
+            return;
+    }
     GLfloat pos[4];
     struct current_attribs cur;
-    fetch_attribs(ctx, i, &cur, pos);
+    arrays_fetch(ctx, i, &cur, pos);
     ctx->current = cur;
     if (ctx->arrays.a[ARRAY_VERTEX].enabled)
         immediate_emit_vertex(ctx, pos[0], pos[1], pos[2], pos[3]);
@@ -259,6 +266,12 @@ static void draw_elements_common(struct gl_context *ctx, GLenum mode, GLsizei co
 {
     if (count == 0 || !ctx->arrays.a[ARRAY_VERTEX].enabled)
         return;
+    if (ctx->dlist.compiling) {
+        /* Array draws are compiled as the vertices they produce (GL 1.5 §5.4). */
+        dlist_compile_array_draw(ctx, mode, count, indices, first);
+        if (ctx->dlist.mode == GL_COMPILE)
+            return;
+    }
     FLUSH_VERTICES(ctx);
     struct vertex *verts = malloc((size_t)count * sizeof(*verts));
     if (!verts) {
@@ -269,7 +282,7 @@ static void draw_elements_common(struct gl_context *ctx, GLenum mode, GLsizei co
         const GLint index = indices ? (GLint)indices[k] : first + k;
         struct current_attribs cur;
         GLfloat pos[4];
-        fetch_attribs(ctx, index, &cur, pos);
+        arrays_fetch(ctx, index, &cur, pos);
         immediate_fill_vertex(&verts[k], &cur, pos);
     }
     const struct immediate_prim prim = { mode, 0, count };

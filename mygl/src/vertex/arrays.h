@@ -40,6 +40,8 @@ struct client_arrays {
     GLint client_active_texture;     /* glClientActiveTexture unit index */
 };
 
+struct gl_context;
+
 /* glPushClientAttrib's stack; the pixel-store structs are the context's own type. */
 #include "context/pixel_store.h"
 
@@ -54,10 +56,13 @@ struct client_attrib_stack {
     int depth;
 };
 
-struct gl_context;
 struct vertex;
 
 void arrays_init(struct client_arrays *arrays);
+
+/* The attribute values and position of array element `index` (current values where an array is off). */
+struct current_attribs;
+void arrays_fetch(const struct gl_context *ctx, GLint index, struct current_attribs *cur, GLfloat pos[4]);
 
 /* True if `cap` names a client array; *enabled then points at its flag. */
 bool arrays_capability(struct gl_context *ctx, GLenum cap, bool **enabled);
