@@ -232,12 +232,18 @@ GLAPI void GLAPIENTRY glEndList(void)
 static void call_list(struct gl_context *ctx, GLuint list)
 {
     /* Vertices of a list are drawn as their own draws, apart from immediate-mode ones (Mesa's vbo
-     * save/playback), so pending vertices are drawn first and the list's last ones at its end. */
+     * save/playback), so pending vertices are drawn first and the list's last ones at its end.
+     * Mesa plays a compiled vertex list back as an indexed draw, so its quads decompose along v1-v3
+     * like glDrawElements' (measured: smooth unclipped GL_QUADS in a list split v1-v3). */
     if (ctx->dlist.depth == 0)
         FLUSH_VERTICES(ctx);
+    const bool was_list = ctx->immediate.from_list;
+    ctx->immediate.from_list = true;
     execute_list(ctx, list);
-    if (ctx->dlist.depth == 0 && !ctx->immediate.inside)
+    if (ctx->dlist.depth == 0 && !ctx->immediate.inside) {
         FLUSH_VERTICES(ctx);
+    }
+    ctx->immediate.from_list = was_list;
 }
 
 GLAPI void GLAPIENTRY glCallList(GLuint list)

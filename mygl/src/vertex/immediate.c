@@ -91,7 +91,9 @@ void immediate_flush(struct gl_context *ctx)
             im->count = 0;
         return;
     }
+    ctx->draw.indexed = im->from_list;   /* display lists play back as indexed draws */
     draw_prims(ctx, im->verts, im->count, im->prims, im->prim_count);
+    ctx->draw.indexed = false;
     im->prim_count = 0;
     im->count = 0;
 }

@@ -78,6 +78,7 @@ struct immediate_prim {
 
 struct immediate {
     bool inside;                   /* between glBegin and glEnd */
+    bool from_list;                /* the vertices come from a display list being executed */
     GLenum mode;                   /* the open block's mode */
     struct vertex *verts;
     int count, capacity;
