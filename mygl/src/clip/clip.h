@@ -24,10 +24,23 @@ enum {
 unsigned clip_mask(const float clip[4]);
 
 /* Clip triangle (v0, v1, v2) against the planes in `planes`.  Writes up to CLIP_MAX_POLYGON vertex pointers to out (new vertices
- * live in storage) and returns the vertex count, or 0 when nothing is left. */
+ * live in storage) and returns the vertex count, or 0 when nothing is left.
+ * `edges`, when not NULL, carries the draw module's per-edge flags: on entry edges[0..2] say whether
+ * the edges v0->v1, v1->v2, v2->v0 may be drawn (unfilled polygons); on return edges[i] belongs to
+ * the edge out[i] -> out[i+1].  New vertices get edge_flag as draw_pipe_clip.c sets it: false where
+ * the polygon leaves the volume, the previous vertex's where it comes back in. */
 struct gl_context;
 int clip_triangle(const struct gl_context *ctx, const struct vertex *v0, const struct vertex *v1,
                   const struct vertex *v2, unsigned planes,
-                  struct vertex storage[CLIP_MAX_POLYGON], const struct vertex *out[CLIP_MAX_POLYGON]);
+                  struct vertex storage[CLIP_MAX_POLYGON], const struct vertex *out[CLIP_MAX_POLYGON],
+                  bool edges[CLIP_MAX_POLYGON]);
+
+/* Clip the line v0 -> v1 against the planes in `planes` as draw_pipe_clip.c's do_clip_line does:
+ * parametric, t0 and t1 the largest entry and exit fractions over the planes, discarded when
+ * t0 + t1 >= 1.  A clipped end is replaced by a new vertex in storage (window position in C).
+ * Returns false when nothing is left. */
+bool clip_line(const struct gl_context *ctx, const struct vertex *v0, const struct vertex *v1,
+               unsigned planes, struct vertex storage[2],
+               const struct vertex **out0, const struct vertex **out1);
 
 #endif

@@ -55,12 +55,20 @@ static void interpolate(struct vertex *dst, float t, const struct vertex *a, con
 
 int clip_triangle(const struct gl_context *ctx, const struct vertex *v0, const struct vertex *v1,
                   const struct vertex *v2, unsigned planes,
-                  struct vertex storage[CLIP_MAX_POLYGON], const struct vertex *out[CLIP_MAX_POLYGON])
+                  struct vertex storage[CLIP_MAX_POLYGON], const struct vertex *out[CLIP_MAX_POLYGON],
+                  bool edges[CLIP_MAX_POLYGON])
 {
     const struct draw_state *ds = &ctx->draw;
     const struct vertex *list_a[CLIP_MAX_POLYGON + 1], *list_b[CLIP_MAX_POLYGON + 1];
     const struct vertex **in = list_a, **outl = list_b;
     int n = 3, used = 0;
+    bool edge_a[CLIP_MAX_POLYGON + 1] = { true, true, true }, edge_b[CLIP_MAX_POLYGON + 1];
+    bool *in_edge = edge_a, *out_edge = edge_b;
+    if (edges) {
+        edge_a[0] = edges[0];
+        edge_a[1] = edges[1];
+        edge_a[2] = edges[2];
+    }
     in[0] = v0;
     in[1] = v1;
     in[2] = v2;
@@ -72,7 +80,9 @@ int clip_triangle(const struct gl_context *ctx, const struct vertex *v0, const s
         int count = 0;
 
         in[n] = in[0];
+        in_edge[n] = in_edge[0];
         const struct vertex *prev = in[0];
+        bool edge_prev = in_edge[0];
         float dp_prev = plane_distance(prev, p);
         if (!isfinite(dp_prev))
             return 0;
@@ -83,6 +93,7 @@ int clip_triangle(const struct gl_context *ctx, const struct vertex *v0, const s
                 return 0;
             bool crossing;
             if (dp_prev >= 0.0f) {
+                out_edge[count] = edge_prev;
                 outl[count++] = prev;
                 crossing = dp < 0.0f;
             } else {
@@ -99,26 +110,37 @@ int clip_triangle(const struct gl_context *ctx, const struct vertex *v0, const s
                         interpolate(nv, dp / denom, cur, prev, ds);
                     else
                         interpolate(nv, -dp_prev / denom, prev, cur, ds);
+                    /* no edge along a frustum plane */
+                    nv->edge_flag = GL_FALSE;
                 } else {
                     /* Coming back in. */
                     if (-dp_prev < dp)
                         interpolate(nv, -dp_prev / denom, prev, cur, ds);
                     else
                         interpolate(nv, dp / denom, cur, prev, ds);
+                    nv->edge_flag = prev->edge_flag;
                 }
+                out_edge[count] = edge_prev;
                 outl[count++] = nv;
             }
             prev = cur;
+            edge_prev = in_edge[i];
             dp_prev = dp;
         }
         const struct vertex **t = in;
         in = outl;
         outl = t;
+        bool *te = in_edge;
+        in_edge = out_edge;
+        out_edge = te;
         n = count;
     }
     if (n < 3)
         return 0;
-    for (int i = 0; i < n; i++)
+    for (int i = 0; i < n; i++) {
         out[i] = in[i];
+        if (edges)
+            edges[i] = in_edge[i];
+    }
     return n;
 }

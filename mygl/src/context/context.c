@@ -69,6 +69,7 @@ struct gl_context *context_create(void)
     ctx->current.edge_flag = GL_TRUE;
 
     immediate_init(&ctx->immediate);
+    lines_points_init(&ctx->lines_points);
     ctx->osmesa.y_up = true;
     return ctx;
 }

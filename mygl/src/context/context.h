@@ -17,6 +17,7 @@
 #include "vertex/vertex.h"
 #include "vertex/draw.h"
 #include "rasterize/span.h"
+#include "state/lines_points.h"
 
 /* One matrix stack (modelview, projection, or one texture unit's). */
 struct matrix_stack {
@@ -107,6 +108,7 @@ struct gl_context {
     struct current_attribs current;   /* glColor, glNormal, glTexCoord... */
     struct immediate immediate;       /* glBegin/glEnd vertices waiting to be drawn */
     struct draw_state draw;           /* derived per draw */
+    struct lines_points_state lines_points; /* points, lines, polygon modes (state/lines_points.h) */
     struct span *span;                /* scratch: the fragments being shaded */
 };
 

@@ -8,6 +8,12 @@ static bool *capability(struct gl_context *ctx, GLenum cap)
     case GL_DEPTH_TEST: return &ctx->fragment.depth_test;
     case GL_CULL_FACE:  return &ctx->polygon.cull_enabled;
     case GL_DITHER:     return &ctx->fragment.dither;
+    /* Points, lines and polygon rasterisation (state/lines_points.h) */
+    case GL_LINE_SMOOTH:    return &ctx->lines_points.line_smooth;
+    case GL_LINE_STIPPLE:   return &ctx->lines_points.line_stipple;
+    case GL_POINT_SMOOTH:   return &ctx->lines_points.point_smooth;
+    case GL_POINT_SPRITE:   return &ctx->lines_points.point_sprite;
+    case GL_POLYGON_SMOOTH: return &ctx->lines_points.polygon_smooth;
     default:            return NULL;
     }
 }

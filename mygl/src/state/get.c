@@ -88,6 +88,43 @@ static bool fetch_state(const struct gl_context *ctx, GLenum pname, struct state
         s->v[0] = ctx->clear.depth;
         return true;
 
+    /* Points, lines and polygon modes (state/lines_points.h); ranges as Mesa 22.3 llvmpipe reports */
+    case GL_LINE_WIDTH:                  put_floats(s, KIND_FLOAT, 1, &ctx->lines_points.line_width); return true;
+    case GL_LINE_WIDTH_RANGE:            /* = GL_SMOOTH_LINE_WIDTH_RANGE */
+    case GL_ALIASED_LINE_WIDTH_RANGE:
+    case GL_POINT_SIZE_RANGE:            /* = GL_SMOOTH_POINT_SIZE_RANGE */
+    case GL_ALIASED_POINT_SIZE_RANGE: {
+        const GLfloat range[2] = { 1.0f, 255.0f };
+        put_floats(s, KIND_FLOAT, 2, range);
+        return true;
+    }
+    case GL_LINE_WIDTH_GRANULARITY:      /* = GL_SMOOTH_LINE_WIDTH_GRANULARITY */
+    case GL_POINT_SIZE_GRANULARITY: {    /* = GL_SMOOTH_POINT_SIZE_GRANULARITY */
+        const GLfloat g = 0.1f;
+        put_floats(s, KIND_FLOAT, 1, &g);
+        return true;
+    }
+    case GL_LINE_SMOOTH:                 put_int(s, ctx->lines_points.line_smooth); return true;
+    case GL_LINE_STIPPLE:                put_int(s, ctx->lines_points.line_stipple); return true;
+    case GL_LINE_STIPPLE_PATTERN:        put_int(s, ctx->lines_points.stipple_pattern); return true;
+    case GL_LINE_STIPPLE_REPEAT:         put_int(s, ctx->lines_points.stipple_factor); return true;
+    case GL_POINT_SIZE:                  put_floats(s, KIND_FLOAT, 1, &ctx->lines_points.point_size); return true;
+    case GL_POINT_SMOOTH:                put_int(s, ctx->lines_points.point_smooth); return true;
+    case GL_POINT_SPRITE:                put_int(s, ctx->lines_points.point_sprite); return true;
+    case GL_POINT_SIZE_MIN:              put_floats(s, KIND_FLOAT, 1, &ctx->lines_points.point_size_min); return true;
+    case GL_POINT_SIZE_MAX:              put_floats(s, KIND_FLOAT, 1, &ctx->lines_points.point_size_max); return true;
+    case GL_POINT_FADE_THRESHOLD_SIZE:   put_floats(s, KIND_FLOAT, 1, &ctx->lines_points.point_fade_threshold); return true;
+    case GL_POINT_DISTANCE_ATTENUATION:  put_floats(s, KIND_FLOAT, 3, ctx->lines_points.point_attenuation); return true;
+    case GL_POINT_SPRITE_COORD_ORIGIN:   put_int(s, (GLint)ctx->lines_points.point_sprite_origin); return true;
+    case GL_POLYGON_MODE: {
+        const GLint modes[2] = { (GLint)ctx->lines_points.polygon_mode[0], (GLint)ctx->lines_points.polygon_mode[1] };
+        put_ints(s, 2, modes);
+        return true;
+    }
+    case GL_POLYGON_SMOOTH:              put_int(s, ctx->lines_points.polygon_smooth); return true;
+    /* Mesa keeps the edge flag as a float attribute and reports it as (value == 1.0). */
+    case GL_EDGE_FLAG:                   put_int(s, ctx->current.edge_flag == 1); return true;
+
     /* Current attributes */
     case GL_CURRENT_COLOR:          put_floats(s, KIND_COLOR, 4, ctx->current.color); return true;
     case GL_CURRENT_NORMAL:         put_floats(s, KIND_FLOAT, 3, ctx->current.normal); return true;

@@ -8,6 +8,7 @@
 #include "clip/clip.h"
 #include "context/context.h"
 #include "rasterize/triangle.h"
+#include "vertex/draw_pipe.h"
 #include "vertex/vertex_stage.h"
 
 #include <math.h>
@@ -29,7 +30,7 @@ static void emit_triangle(const struct tri_sink *s, const struct vertex *a, cons
         return;
     struct vertex storage[CLIP_MAX_POLYGON];
     const struct vertex *poly[CLIP_MAX_POLYGON];
-    const int n = clip_triangle(s->ctx, a, b, c, or_mask, storage, poly);
+    const int n = clip_triangle(s->ctx, a, b, c, or_mask, storage, poly, NULL);
     /* The clipped polygon goes out as the fan (p[i-1], p[i], p[0]); flat shading keeps the original
      * provoking vertex's colour. */
     for (int i = 2; i < n; i++)
@@ -114,7 +115,13 @@ void draw_prims(struct gl_context *ctx, struct vertex *verts, int count,
     vertex_stage_prepare(ctx);
     vertex_stage_run(ctx, verts, count);
     const struct tri_sink sink = { ctx };
-    for (int p = 0; p < prim_count; p++)
-        draw_triangles_of(&sink, prims[p].mode, verts + prims[p].start, prims[p].count);
+    ctx->draw.smooth_kind = SMOOTH_NONE;
+    for (int p = 0; p < prim_count; p++) {
+        /* Points, lines, and triangles when llvmpipe runs its draw pipeline (vertex/draw_pipe.c). */
+        if (draw_pipe_takes(ctx, prims[p].mode))
+            draw_pipe_prim(ctx, prims[p].mode, verts + prims[p].start, prims[p].count);
+        else
+            draw_triangles_of(&sink, prims[p].mode, verts + prims[p].start, prims[p].count);
+    }
     ctx->fb_needs_flush = true;
 }

@@ -22,6 +22,7 @@ struct draw_state {
     struct viewport_xform vp;
     unsigned vary_mask;        /* VARYMASK_* of the varyings this draw produces */
     bool two_sided;            /* back-facing triangles take the BCOLOR slots */
+    int smooth_kind;           /* SMOOTH_NONE/POINT/LINE: which coverage VARY_AA feeds (draw_pipe.h) */
 };
 
 void draw_prims(struct gl_context *ctx, struct vertex *verts, int count,

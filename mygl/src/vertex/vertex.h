@@ -28,7 +28,8 @@ enum {
     VARY_BCOLOR1 = 12,                      /* secondary colour, back */
     VARY_FOG = 16,                          /* fog coordinate */
     VARY_TEX0 = 20,                         /* texture coordinates of unit u at VARY_TEX0 + 4u */
-    VARY_COUNT = VARY_TEX0 + 4 * MYGL_MAX_TEXTURE_UNITS
+    VARY_AA = VARY_TEX0 + 4 * MYGL_MAX_TEXTURE_UNITS,   /* smooth point/line coverage inputs */
+    VARY_COUNT = VARY_AA + 4
 };
 
 /* Which varyings a draw produces (bit i covers slots 4i..4i+3). */
@@ -39,6 +40,7 @@ enum {
     VARYMASK_BCOLOR1 = 1u << 3,
     VARYMASK_FOG = 1u << 4,
     VARYMASK_TEX0 = 1u << 5,                /* unit u: VARYMASK_TEX0 << u */
+    VARYMASK_AA = 1u << (VARY_AA / 4),      /* only while drawing smooth points and lines */
 };
 
 /* The attributes a glVertex call latches. */
