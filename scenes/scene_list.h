@@ -1,1 +1,12 @@
 /* Every scene, one line each: SCENE(name) where scenes/name.c defines scene_name. */
+SCENE(lines_slopes)
+SCENE(lines_endpoints)
+SCENE(lines_strips_loops)
+SCENE(lines_stipple)
+SCENE(lines_wide)
+SCENE(lines_clipped)
+SCENE(points_sizes)
+SCENE(smooth_points_lines)
+SCENE(polygon_mode_cube)
+SCENE(edge_flags)
+SCENE(rect_forms)
