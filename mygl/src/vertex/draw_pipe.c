@@ -13,7 +13,7 @@
  *     y-down; det = 0 counts as clockwise); the face's polygon mode then applies: LINE draws the
  *     flagged edges in the order E2, E0, E1 whose start vertex has its edge flag set, POINT the
  *     flagged vertices v0, v1, v2;
- *   - the stipple counter is a float advanced by each line's length and reset by points, filled
+ *   - the stipple counter advances by ceil(length) per line (measured; not by length) and is reset by points, filled
  *     triangles and the first edge group of a primitive; a fully clipped line does not touch it.
  */
 #include "vertex/draw_pipe.h"
