@@ -21,6 +21,7 @@
 #include "feedback/feedback.h"
 #include "dlist/dlist.h"
 #include "rasterize/span.h"
+#include "state/lines_points.h"
 
 /* One matrix stack (modelview, projection, or one texture unit's). */
 struct matrix_stack {
@@ -103,6 +104,7 @@ struct gl_context {
     struct feedback_state feedback;   /* glRenderMode, feedback and selection */
     struct dlist_state dlist;         /* display lists */
     struct draw_state draw;           /* derived per draw */
+    struct lines_points_state lines_points; /* points, lines, polygon modes (state/lines_points.h) */
     struct span *span;                /* scratch: the fragments being shaded */
 };
 

@@ -82,29 +82,10 @@ static void write_hit_record(struct feedback_state *fs)
     fs->hit_max_z = -1.0f;
 }
 
-/* Triangles in feedback and selection pass through the draw module's cull stage, which decides the
- * facing from the float determinant of the window positions. */
-static bool culled(const struct gl_context *ctx, const struct vertex *v0, const struct vertex *v1,
-                   const struct vertex *v2)
-{
-    if (!ctx->polygon.cull_enabled)
-        return false;
-    const float ex = v0->win[0] - v2->win[0], ey = v0->win[1] - v2->win[1];
-    const float fx = v1->win[0] - v2->win[0], fy = v1->win[1] - v2->win[1];
-    const float det = ex * fy - ey * fx;
-    if (!(det != 0.0f) || det != det)
-        return true;
-    const bool ccw = det < 0.0f;   /* counter-clockwise in GL window coordinates */
-    const bool front = ccw == (ctx->polygon.front_face == GL_CCW);
-    const GLenum cull = ctx->polygon.cull_face;
-    return cull == GL_FRONT_AND_BACK || (cull == GL_FRONT && front) || (cull == GL_BACK && !front);
-}
-
 void feedback_triangle(struct gl_context *ctx, const struct vertex *v0, const struct vertex *v1,
                        const struct vertex *v2)
 {
-    if (culled(ctx, v0, v1, v2))
-        return;
+    /* Culling happened in the pipeline (draw_pipe.c), as in the draw module's cull stage. */
     struct feedback_state *fs = &ctx->feedback;
     if (fs->render_mode == GL_SELECT) {
         update_hit(fs, v0->win[2]);

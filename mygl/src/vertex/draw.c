@@ -8,8 +8,8 @@
 #include "clip/clip.h"
 #include "context/context.h"
 #include "rasterize/triangle.h"
+#include "vertex/draw_pipe.h"
 #include "vertex/vertex_stage.h"
-#include "feedback/feedback.h"
 
 #include <math.h>
 
@@ -17,34 +17,24 @@ struct tri_sink {
     struct gl_context *ctx;
 };
 
-/* A triangle after clipping: rasterised, or reported in feedback/selection mode. */
-static void output_triangle(const struct tri_sink *s, const struct vertex *a, const struct vertex *b,
-                            const struct vertex *c, const struct vertex *provoking)
-{
-    if (s->ctx->feedback.render_mode == GL_RENDER)
-        raster_triangle(s->ctx, a, b, c, provoking);
-    else
-        feedback_triangle(s->ctx, a, b, c);
-}
-
 /* One triangle in setup order; the provoking (flat-shading) vertex is the last one. */
 static void emit_triangle(const struct tri_sink *s, const struct vertex *a, const struct vertex *b,
                           const struct vertex *c)
 {
     const unsigned or_mask = a->clipmask | b->clipmask | c->clipmask;
     if (or_mask == 0) {
-        output_triangle(s, a, b, c, c);
+        raster_triangle(s->ctx, a, b, c, c);
         return;
     }
     if (a->clipmask & b->clipmask & c->clipmask)
         return;
     struct vertex storage[CLIP_MAX_POLYGON];
     const struct vertex *poly[CLIP_MAX_POLYGON];
-    const int n = clip_triangle(s->ctx, a, b, c, or_mask, storage, poly);
+    const int n = clip_triangle(s->ctx, a, b, c, or_mask, storage, poly, NULL);
     /* The clipped polygon goes out as the fan (p[i-1], p[i], p[0]); flat shading keeps the original
      * provoking vertex's colour. */
     for (int i = 2; i < n; i++)
-        output_triangle(s, poly[i - 1], poly[i], poly[0], c);
+        raster_triangle(s->ctx, poly[i - 1], poly[i], poly[0], c);
 }
 
 static bool any_clipped(const struct vertex *v, int count)
@@ -56,11 +46,12 @@ static bool any_clipped(const struct vertex *v, int count)
 }
 
 /* llvmpipe sends a draw through the draw module's pipeline (instead of straight to setup) when a
- * vertex needs clipping or when feedback/selection is on; the order of some decompositions depends
- * on it. */
+ * vertex needs clipping; the order of some decompositions depends on it.  (The state-dependent
+ * reasons, feedback included, send the whole draw to vertex/draw_pipe.c instead.) */
 static bool uses_draw_pipeline(const struct gl_context *ctx, const struct vertex *v, int count)
 {
-    return ctx->feedback.render_mode != GL_RENDER || any_clipped(v, count);
+    (void)ctx;
+    return any_clipped(v, count);
 }
 
 static void draw_triangles_of(const struct tri_sink *s, GLenum mode, const struct vertex *v, int n)
@@ -135,9 +126,14 @@ void draw_prims(struct gl_context *ctx, struct vertex *verts, int count,
     vertex_stage_prepare(ctx);
     vertex_stage_run(ctx, verts, count);
     const struct tri_sink sink = { ctx };
+    ctx->draw.smooth_kind = SMOOTH_NONE;
     for (int p = 0; p < prim_count; p++) {
-        feedback_new_primitive(ctx);
-        draw_triangles_of(&sink, prims[p].mode, verts + prims[p].start, prims[p].count);
+        /* Points, lines, feedback/selection, and triangles when llvmpipe runs its draw pipeline
+         * (vertex/draw_pipe.c). */
+        if (draw_pipe_takes(ctx, prims[p].mode))
+            draw_pipe_prim(ctx, prims[p].mode, verts + prims[p].start, prims[p].count);
+        else
+            draw_triangles_of(&sink, prims[p].mode, verts + prims[p].start, prims[p].count);
     }
     ctx->fb_needs_flush = true;
 }
