@@ -68,6 +68,7 @@ struct gl_context *context_create(void)
     ctx->current.secondary_color[3] = 1.0f;
     ctx->current.edge_flag = GL_TRUE;
 
+    fragops_init(ctx);
     immediate_init(&ctx->immediate);
     ctx->osmesa.y_up = true;
     return ctx;

@@ -17,6 +17,7 @@
 #include "vertex/vertex.h"
 #include "vertex/draw.h"
 #include "rasterize/span.h"
+#include "fragment/fragops_state.h"
 
 /* One matrix stack (modelview, projection, or one texture unit's). */
 struct matrix_stack {
@@ -108,6 +109,7 @@ struct gl_context {
     struct immediate immediate;       /* glBegin/glEnd vertices waiting to be drawn */
     struct draw_state draw;           /* derived per draw */
     struct span *span;                /* scratch: the fragments being shaded */
+    struct fragops_state ops;         /* per-fragment operations and the pixel path */
 };
 
 /* The thread's current context (NULL if none). */

@@ -104,9 +104,8 @@ GLAPI OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int *attribList,
     } else if (depth_bits >= 16) {
         b->depth_bits = 16;
     }
-    /* Accumulation buffers arrive with the fragment-operations work; until then none is made. */
-    b->accum_bits = 0;
-    (void)accum_bits;
+    /* accumBits > 0 gives an R16G16B16A16_SNORM accumulation buffer (llvmpipe-fragment-facts §9). */
+    b->accum_bits = accum_bits > 0 ? 16 : 0;
     return c;
 }
 
@@ -176,6 +175,8 @@ GLAPI GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext c, void *buffer, GLen
     if (ctx->fb.width != width || ctx->fb.height != height || !ctx->fb.color) {
         if (!framebuffer_resize(&ctx->fb, width, height, b->depth_bits, b->stencil_bits))
             return GL_FALSE;
+        if (b->accum_bits && !framebuffer_add_accum(&ctx->fb))
+            return GL_FALSE;
         free(b->depth_copy);
         b->depth_copy = NULL;
     }
@@ -185,6 +186,7 @@ GLAPI GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext c, void *buffer, GLen
     b->height = height;
     if (!b->made_current_once) {
         b->made_current_once = true;
+        fragops_first_make_current(ctx, width, height);
         ctx->transform.viewport[0] = 0;
         ctx->transform.viewport[1] = 0;
         ctx->transform.viewport[2] = width;

@@ -15,8 +15,23 @@ struct gl_context;
 void fragment_process_span(struct gl_context *ctx, struct span *sp);
 
 /* Stages (each ignores fragments whose live flag is 0). */
+void fragment_scissor(struct gl_context *ctx, struct span *sp);         /* scissor_alpha.c */
+void fragment_polygon_stipple(struct gl_context *ctx, struct span *sp);
+void fragment_alpha_test(struct gl_context *ctx, struct span *sp);
 void fragment_depth_stencil(struct gl_context *ctx, struct span *sp);   /* depth_stencil.c */
 void fragment_write_color(struct gl_context *ctx, struct span *sp);     /* color_write.c */
+
+/* The scissor rectangle clipped to the buffer, in y-down rows: x0, y0, x1, y1 (exclusive ends).
+ * Without the scissor test it is the whole buffer. */
+void fragment_scissor_rect(const struct gl_context *ctx, int rect[4]);
+bool fragment_scissor_covers_buffer(const struct gl_context *ctx);
+
+struct stencil_face;
+unsigned fragment_stencil_ref(const struct stencil_face *f);
+
+/* Depth conversions of llvmpipe (llvmpipe-facts §4). */
+uint32_t fragment_z_to_z24(float z);
+uint32_t fragment_z_to_z16(float z);
 
 /* Float colour to an 8-bit channel as llvmpipe packs it: min(c, 1) * 255, round to nearest even,
  * saturate (llvmpipe-facts §4). */

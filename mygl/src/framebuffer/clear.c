@@ -1,10 +1,19 @@
 /*
- * clear.c — glClear for colour and depth (scissor and masks arrive with the fragment operations).
- * A full clear packs values on the CPU as llvmpipe does (llvmpipe-fragment-facts §5): colour
- * rne(clamp01(c) * 255); depth lrint(d * (2^bits - 1)) in double.
+ * clear.c — glClear, honouring the scissor and the masks as st_Clear on llvmpipe does
+ * (llvmpipe-fragment-facts §5).  llvmpipe cannot clear a sub-rectangle, so a buffer is cleared by
+ * drawing a quad when the scissor does not cover the buffer, when its colour mask is partial, or when
+ * the stencil write mask is partial; depth cleared together with a quad-cleared stencil goes by quad
+ * too.  The paths store the same colour and stencil, but depth differs:
+ *   full clear (Z24/Z16): lrint((double)d * (2^bits - 1)), in double;
+ *   quad clear: zq = (float)(d*2 - 1) (double arithmetic), z = zq*0.5f + 0.5f, then the fragment
+ *   conversion of the depth stage.
+ * Colour: RNE(clamp01(c) * 255); stencil: (clear & wmask) | (old & ~wmask).  Skipped: colour with mask
+ * 0000, depth with glDepthMask(GL_FALSE), stencil with write mask 0.  The accumulation buffer is
+ * cleared over the scissored area too (accum.c).
  */
 #include "context/context.h"
 #include "fragment/fragment.h"
+#include "framebuffer/accum.h"
 
 #include <math.h>
 #include <string.h>
@@ -12,6 +21,13 @@
 static float clampf01(float v)
 {
     return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
+}
+
+static uint32_t quad_clear_depth(const struct framebuffer *fb, double d)
+{
+    const float zq = (float)(d * 2.0 - 1.0);
+    const float z = zq * 0.5f + 0.5f;
+    return fb->depth_bits == 16 ? fragment_z_to_z16(z) : fragment_z_to_z24(z);
 }
 
 GLAPI void GLAPIENTRY glClear(GLbitfield mask)
@@ -27,26 +43,56 @@ GLAPI void GLAPIENTRY glClear(GLbitfield mask)
     struct framebuffer *fb = &ctx->fb;
     if (!fb->color)
         return;
-    const size_t n = (size_t)fb->width * (size_t)fb->height;
+    const struct fragops_state *o = &ctx->ops;
+    int r[4];
+    fragment_scissor_rect(ctx, r);
+    const bool scissored = !fragment_scissor_covers_buffer(ctx);
+    if (r[0] >= r[2] || r[1] >= r[3])
+        return;
+    const size_t w = (size_t)fb->width;
 
-    if (mask & GL_COLOR_BUFFER_BIT) {
+    const GLboolean *cm = o->color_mask;
+    if ((mask & GL_COLOR_BUFFER_BIT) && (cm[0] || cm[1] || cm[2] || cm[3])) {
         unsigned char px[4];
         for (int k = 0; k < 4; k++)
             px[k] = float_to_unorm8(clampf01(ctx->clear.color[k]));
-        uint32_t word;
-        memcpy(&word, px, 4);
-        uint32_t *dst = (uint32_t *)(void *)fb->color;
-        for (size_t i = 0; i < n; i++)
-            dst[i] = word;
+        for (int y = r[1]; y < r[3]; y++) {
+            unsigned char *row = fb->color + ((size_t)y * w + (size_t)r[0]) * 4;
+            for (int x = r[0]; x < r[2]; x++, row += 4)
+                for (int k = 0; k < 4; k++)
+                    if (cm[k])
+                        row[k] = px[k];
+        }
     }
-    if ((mask & GL_DEPTH_BUFFER_BIT) && fb->depth && ctx->fragment.depth_mask) {
+
+    const unsigned wmask = o->stencil[0].write_mask & 0xffu;
+    const bool clear_stencil = (mask & GL_STENCIL_BUFFER_BIT) && fb->stencil && wmask != 0;
+    const bool clear_depth = (mask & GL_DEPTH_BUFFER_BIT) && fb->depth && ctx->fragment.depth_mask;
+    const bool stencil_quad = clear_stencil && (scissored || wmask != 0xffu);
+    if (clear_depth) {
         const double d = ctx->clear.depth;
-        const uint32_t max = framebuffer_depth_max(fb);
-        const uint32_t z = d == 1.0 ? max : (uint32_t)lrint(d * (double)max);
-        for (size_t i = 0; i < n; i++)
-            fb->depth[i] = z;
+        uint32_t z;
+        if (scissored || stencil_quad) {
+            z = quad_clear_depth(fb, d);
+        } else {
+            const uint32_t max = framebuffer_depth_max(fb);
+            z = (uint32_t)lrint(d * (double)max);
+        }
+        for (int y = r[1]; y < r[3]; y++) {
+            uint32_t *row = fb->depth + (size_t)y * w;
+            for (int x = r[0]; x < r[2]; x++)
+                row[x] = z;
+        }
     }
-    if ((mask & GL_STENCIL_BUFFER_BIT) && fb->stencil)
-        memset(fb->stencil, 0, n);
+    if (clear_stencil) {
+        const unsigned v = (unsigned)o->clear_stencil & 0xffu;
+        for (int y = r[1]; y < r[3]; y++) {
+            uint8_t *row = fb->stencil + (size_t)y * w;
+            for (int x = r[0]; x < r[2]; x++)
+                row[x] = (uint8_t)((v & wmask) | (row[x] & ~wmask));
+        }
+    }
+    if ((mask & GL_ACCUM_BUFFER_BIT) && fb->accum)
+        accum_clear(ctx, r);
     ctx->fb_needs_flush = true;
 }

@@ -8,6 +8,8 @@ void framebuffer_free(struct framebuffer *fb)
     free(fb->color);
     free(fb->depth);
     free(fb->stencil);
+    free(fb->accum);
+    fb->accum = NULL;
     fb->color = NULL;
     fb->depth = NULL;
     fb->stencil = NULL;
@@ -30,4 +32,11 @@ bool framebuffer_resize(struct framebuffer *fb, int width, int height, int depth
     fb->depth_bits = depth_bits;
     fb->stencil_bits = stencil_bits;
     return true;
+}
+
+bool framebuffer_add_accum(struct framebuffer *fb)
+{
+    free(fb->accum);
+    fb->accum = calloc((size_t)fb->width * (size_t)fb->height * 4, sizeof(int16_t));
+    return fb->accum != NULL;
 }

@@ -18,12 +18,15 @@ struct framebuffer {
     uint8_t *color;
     uint32_t *depth;       /* NULL when depth_bits == 0 */
     uint8_t *stencil;      /* NULL when stencil_bits == 0 */
+    int16_t *accum;        /* RGBA_SNORM16 accumulation buffer (4 per pixel), NULL without one */
     int depth_bits;        /* 0, 16 or 24 */
     int stencil_bits;      /* 0 or 8 */
 };
 
 /* (Re)allocate for a size; contents start zeroed.  Returns false when out of memory. */
 bool framebuffer_resize(struct framebuffer *fb, int width, int height, int depth_bits, int stencil_bits);
+/* Give the framebuffer an accumulation buffer (zeroed) of its current size. */
+bool framebuffer_add_accum(struct framebuffer *fb);
 void framebuffer_free(struct framebuffer *fb);
 
 static inline uint32_t framebuffer_depth_max(const struct framebuffer *fb)

@@ -4,6 +4,7 @@
  * buffer, so GL row y is buffer row height-1-y.  Pixels outside the framebuffer are left untouched.
  */
 #include "context/context.h"
+#include "framebuffer/read_pixels.h"
 
 #include <string.h>
 
@@ -84,6 +85,22 @@ GLAPI void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei heig
     }
     if (!is_pixel_format(format) || !is_pixel_type(type)) {
         gl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    if (format == GL_DEPTH_COMPONENT || format == GL_STENCIL_INDEX) {
+        const bool is_depth = format == GL_DEPTH_COMPONENT;
+        if (type == GL_BITMAP && is_depth) {
+            gl_error(ctx, GL_INVALID_ENUM);
+            return;
+        }
+        if ((is_depth && !ctx->fb.depth && ctx->fb.color) || (!is_depth && !ctx->fb.stencil && ctx->fb.color) ||
+            type > GL_FLOAT) {
+            gl_error(ctx, GL_INVALID_OPERATION);
+            return;
+        }
+        FLUSH_VERTICES(ctx);
+        if (pixels && ctx->fb.color)
+            read_depth_stencil(ctx, x, y, width, height, format, type, pixels);
         return;
     }
     const int comps = format_components(format);

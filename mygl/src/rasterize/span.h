@@ -16,6 +16,7 @@
 struct span {
     int x, y, count;             /* fragments (x .. x+count-1, y), y-down */
     bool front_facing;           /* for two-sided stencil and lighting */
+    bool stipple;                /* polygon stipple applies (a polygon with GL_POLYGON_STIPPLE on) */
     unsigned vary_mask;          /* VARYMASK_* bits of the slots present */
     uint8_t live[SPAN_MAX];      /* 1 while the fragment survives */
     float z[SPAN_MAX];           /* window depth in [0, 1] */

@@ -8,6 +8,15 @@ static bool *capability(struct gl_context *ctx, GLenum cap)
     case GL_DEPTH_TEST: return &ctx->fragment.depth_test;
     case GL_CULL_FACE:  return &ctx->polygon.cull_enabled;
     case GL_DITHER:     return &ctx->fragment.dither;
+    default:            break;
+    }
+    /* per-fragment operations, clip planes, polygon offset and stipple, pixel maps */
+    {
+        bool *f = fragops_capability(ctx, cap);
+        if (f)
+            return f;
+    }
+    switch (cap) {
     default:            return NULL;
     }
 }
