@@ -19,9 +19,16 @@ enum {
     CLIP_FAR    = 1u << 5,   /* z > w      */
 };
 
-#define CLIP_MAX_POLYGON 16   /* 3 vertices + one per plane, with room to spare */
+#define CLIP_USER_SHIFT 6     /* user plane i sets bit 6 + i (llvmpipe-fragment-facts §6) */
+#define CLIP_MAX_POLYGON 24   /* 3 vertices + one per plane (6 + 8), with room to spare */
 
 unsigned clip_mask(const float clip[4]);
+
+/* User clip planes (user_clip.c): per draw, bring the enabled planes to clip space; per vertex, the
+ * user clip-mask bits. */
+struct gl_context;
+void user_clip_prepare(struct gl_context *ctx);
+unsigned user_clip_mask(const struct gl_context *ctx, const float clip[4]);
 
 /* Clip triangle (v0, v1, v2) against the planes in `planes`.  Writes up to CLIP_MAX_POLYGON vertex pointers to out (new vertices
  * live in storage) and returns the vertex count, or 0 when nothing is left. */

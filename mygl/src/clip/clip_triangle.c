@@ -68,7 +68,8 @@ int clip_triangle(const struct gl_context *ctx, const struct vertex *v0, const s
     while (planes && n >= 3) {
         const int plane = __builtin_ctz(planes);
         planes &= planes - 1;
-        const float *p = planes_xyzw[plane];
+        const float *p = plane < CLIP_USER_SHIFT ? planes_xyzw[plane]
+                                                 : ctx->ops.clip_user[plane - CLIP_USER_SHIFT];
         int count = 0;
 
         in[n] = in[0];

@@ -76,6 +76,8 @@ struct fragops_state {
     /* user clip planes */
     bool clip_on[MYGL_MAX_CLIP_PLANES];     /* GL_CLIP_PLANE0 + i */
     GLfloat clip_eye[MYGL_MAX_CLIP_PLANES][4];
+    GLfloat clip_user[MYGL_MAX_CLIP_PLANES][4];     /* clip-space planes of this draw */
+    unsigned clip_user_mask;                        /* their clip-mask bits (CLIP_USER_SHIFT + i) */
 
     /* polygon offset */
     bool offset_fill, offset_line, offset_point;
@@ -84,8 +86,8 @@ struct fragops_state {
     /* polygon stipple */
     bool poly_stipple;
     GLubyte stipple[32 * 4];        /* as given (GL row 0 = bottom), unpacked */
-    int stipple_height;             /* the window height the stipple was last "uploaded" for */
-    bool stipple_uploaded;
+    GLubyte stipple_uploaded[32 * 4]; /* the pattern llvmpipe last received (zeros at start) */
+    int stipple_height;             /* the window height it was flipped for */
 
     /* raster position, pixel zoom and transfer */
     struct raster_pos raster;
@@ -102,6 +104,7 @@ struct fragops_state {
     /* hooks */
     bool point_smooth, line_smooth, line_stipple_active;   /* set by the lines/points code */
     bool polygon_mode_not_fill;                            /* set by the polygon-mode code */
+    bool raster_non_polygon;   /* set while raster_triangle draws a point or line's quads: no stipple, no offset */
 };
 
 void fragops_init(struct gl_context *ctx);

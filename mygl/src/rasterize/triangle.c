@@ -14,6 +14,7 @@
 #include "rasterize/triangle.h"
 #include "context/context.h"
 #include "fragment/fragment.h"
+#include "rasterize/polygon_offset.h"
 
 #include <math.h>
 #include <stdint.h>
@@ -74,6 +75,8 @@ static void plane_setup(struct plane *p, const struct plane_basis *b, float a0, 
 /* One triangle's planes, ready for its spans. */
 struct tri_shader {
     struct plane z, w;
+    bool offset;                       /* polygon offset, setup path: z = clamp01(plane + off) */
+    float off;
     int count;                         /* active varying slots */
     unsigned char dst[VARY_COUNT];     /* slot written */
     bool constant[VARY_COUNT];         /* flat: value fixed */
@@ -91,11 +94,14 @@ static void shade_run(struct gl_context *ctx, const struct tri_shader *ts, bool 
         sp->y = y;
         sp->count = n;
         sp->front_facing = front;
+        sp->stipple = ctx->ops.poly_stipple && !ctx->ops.raster_non_polygon;
         sp->vary_mask = ctx->draw.vary_mask;
         float rw[SPAN_MAX];
         for (int i = 0; i < n; i++) {
             const float fx = (float)(start + i);
             float z = plane_eval(&ts->z, fx, fy);
+            if (ts->offset)
+                z = z + ts->off;
             sp->z[i] = z > 0.0f ? (z < 1.0f ? z : 1.0f) : 0.0f;
             rw[i] = 1.0f / plane_eval(&ts->w, fx, fy);
             sp->live[i] = 1;
@@ -125,6 +131,18 @@ void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const stru
 {
     int64_t X[3], Y[3];
     const struct vertex *v[3] = { v0, v1, v2 };
+    /* Polygon offset on the draw path is per vertex, before setup (polygon_offset.c). */
+    struct vertex offset_copy[3];
+    const bool pipeline = fragops_needs_pipeline(ctx);
+    if (pipeline && (ctx->ops.offset_fill) && !ctx->ops.raster_non_polygon) {
+        offset_copy[0] = *v0;
+        offset_copy[1] = *v1;
+        offset_copy[2] = *v2;
+        polygon_offset_vertices(ctx, GL_FILL, &offset_copy[0], &offset_copy[1], &offset_copy[2]);
+        v[0] = &offset_copy[0];
+        v[1] = &offset_copy[1];
+        v[2] = &offset_copy[2];
+    }
     for (int i = 0; i < 3; i++)
         if (!snap(v[i]->win[0], &X[i]) || !snap(v[i]->win[1], &Y[i]))
             return;
@@ -192,6 +210,7 @@ void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const stru
     struct tri_shader ts;
     plane_setup(&ts.z, &basis, v[0]->win[2], v[1]->win[2], v[2]->win[2]);
     plane_setup(&ts.w, &basis, v[0]->win[3], v[1]->win[3], v[2]->win[3]);
+    ts.offset = !pipeline && !ctx->ops.raster_non_polygon && polygon_offset_setup(ctx, v[0], v[1], v[2], &ts.off);
 
     /* Two-sided lighting: a back-facing triangle reads its colours from the back slots. */
     const bool flat = ctx->polygon.shade_model == GL_FLAT;

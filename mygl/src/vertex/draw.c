@@ -8,6 +8,7 @@
 #include "clip/clip.h"
 #include "context/context.h"
 #include "rasterize/triangle.h"
+#include "rasterize/polygon_offset.h"
 #include "vertex/vertex_stage.h"
 
 #include <math.h>
@@ -72,7 +73,8 @@ static void draw_triangles_of(const struct tri_sink *s, GLenum mode, const struc
         /* llvmpipe's diagonal depends on the path (llvmpipe-facts §8 item 4): a smooth draw with no
          * vertex outside the volume goes through the rectangle fallback, (v0,v1,v2) (v0,v2,v3);
          * flat shading or any clipped vertex in the draw decomposes as (v0,v1,v3) (v1,v2,v3). */
-        const bool decompose = s->ctx->polygon.shade_model == GL_FLAT || any_clipped(v, n - n % 4);
+        const bool decompose = s->ctx->polygon.shade_model == GL_FLAT || any_clipped(v, n - n % 4) ||
+                               fragops_needs_pipeline(s->ctx);   /* stipple etc. force the pipeline */
         for (int i = 3; i < n; i += 4) {
             const struct vertex *q = &v[i - 3];
             if (decompose) {
@@ -88,7 +90,7 @@ static void draw_triangles_of(const struct tri_sink *s, GLenum mode, const struc
     case GL_QUAD_STRIP: {
         /* Both paths make the same two triangles per quad, but the draw pipeline (taken when a
          * vertex of the draw needs clipping) emits them in the other order. */
-        const bool pipeline = any_clipped(v, n);
+        const bool pipeline = any_clipped(v, n) || fragops_needs_pipeline(s->ctx);
         for (int i = 3; i < n; i += 2) {
             if (pipeline) {
                 emit_triangle(s, &v[i - 1], &v[i - 3], &v[i]);

@@ -7,6 +7,7 @@
  */
 #include "vertex/vertex_stage.h"
 #include "clip/clip.h"
+#include "rasterize/polygon_stipple.h"
 #include "context/context.h"
 
 static void update_mvp(struct gl_context *ctx)
@@ -44,6 +45,8 @@ void vertex_stage_prepare(struct gl_context *ctx)
 {
     update_mvp(ctx);
     update_viewport(ctx, &ctx->draw.vp);
+    user_clip_prepare(ctx);                       /* user clip planes (fragment-ops area) */
+    polygon_stipple_validate(ctx);                /* llvmpipe's stipple upload (fragment-ops area) */
     ctx->draw.vary_mask = VARYMASK_COLOR0;
     ctx->draw.two_sided = false;
 }
@@ -74,6 +77,8 @@ void vertex_stage_run(struct gl_context *ctx, struct vertex *verts, int count)
         for (int k = 0; k < 4; k++)
             v->clip[k] = x * m[k] + y * m[4 + k] + z * m[8 + k] + w * m[12 + k];
         v->clipmask = clip_mask(v->clip);
+        if (ctx->ops.clip_user_mask)
+            v->clipmask |= user_clip_mask(ctx, v->clip);
         for (int k = 0; k < 4; k++)
             v->vary[VARY_COLOR0 + k] = clamp01(v->color[k]);
         if (v->clipmask == 0)
