@@ -70,6 +70,8 @@ struct gl_context *context_create(void)
 
     fragops_init(ctx);
     immediate_init(&ctx->immediate);
+    arrays_init(&ctx->arrays);
+    feedback_init(&ctx->feedback);
     ctx->osmesa.y_up = true;
     return ctx;
 }
