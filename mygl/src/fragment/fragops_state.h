@@ -15,6 +15,20 @@
 
 struct gl_context;
 
+/* GL 2.0 names of the separate stencil and blend-equation state (libOSMesa exports the entry points). */
+#ifndef GL_STENCIL_BACK_FUNC
+#define GL_STENCIL_BACK_FUNC              0x8800
+#define GL_STENCIL_BACK_FAIL              0x8801
+#define GL_STENCIL_BACK_PASS_DEPTH_FAIL   0x8802
+#define GL_STENCIL_BACK_PASS_DEPTH_PASS   0x8803
+#define GL_STENCIL_BACK_REF               0x8CA3
+#define GL_STENCIL_BACK_VALUE_MASK        0x8CA4
+#define GL_STENCIL_BACK_WRITEMASK         0x8CA5
+#endif
+#ifndef GL_BLEND_EQUATION_ALPHA
+#define GL_BLEND_EQUATION_ALPHA           0x883D
+#endif
+
 struct stencil_face {
     GLenum func;
     GLint ref;              /* as given; clamped to [0, 255] when used (llvmpipe-fragment-facts §3) */

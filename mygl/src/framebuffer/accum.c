@@ -11,6 +11,7 @@
  */
 #include "framebuffer/accum.h"
 #include "context/context.h"
+#include "pixel/pixel_path.h"
 #include "fragment/fragment.h"
 
 static float clampf(float v, float lo, float hi)
@@ -70,6 +71,7 @@ GLAPI void GLAPIENTRY glAccum(GLenum op, GLfloat value)
         return;
     }
     FLUSH_VERTICES(ctx);
+    bitmap_cache_flush(ctx);
     int r[4];
     fragment_scissor_rect(ctx, r);
     const GLboolean *cm = ctx->ops.color_mask;

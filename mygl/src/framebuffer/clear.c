@@ -12,6 +12,7 @@
  * cleared over the scissored area too (accum.c).
  */
 #include "context/context.h"
+#include "pixel/pixel_path.h"
 #include "fragment/fragment.h"
 #include "framebuffer/accum.h"
 
@@ -40,6 +41,7 @@ GLAPI void GLAPIENTRY glClear(GLbitfield mask)
         return;
     }
     FLUSH_VERTICES(ctx);
+    bitmap_cache_flush(ctx);
     struct framebuffer *fb = &ctx->fb;
     if (!fb->color)
         return;

@@ -4,6 +4,7 @@
  * buffer, so GL row y is buffer row height-1-y.  Pixels outside the framebuffer are left untouched.
  */
 #include "context/context.h"
+#include "pixel/pixel_path.h"
 #include "framebuffer/read_pixels.h"
 
 #include <string.h>
@@ -99,6 +100,7 @@ GLAPI void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei heig
             return;
         }
         FLUSH_VERTICES(ctx);
+        bitmap_cache_flush(ctx);
         if (pixels && ctx->fb.color)
             read_depth_stencil(ctx, x, y, width, height, format, type, pixels);
         return;
@@ -111,6 +113,7 @@ GLAPI void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei heig
         return;
     }
     FLUSH_VERTICES(ctx);
+    bitmap_cache_flush(ctx);
     if (!pixels || !ctx->fb.color)
         return;
 

@@ -167,6 +167,84 @@ static bool fetch_state(const struct gl_context *ctx, GLenum pname, struct state
     case GL_UNPACK_LSB_FIRST:   put_int(s, ctx->unpack.lsb_first); return true;
     case GL_UNPACK_IMAGE_HEIGHT: put_int(s, ctx->unpack.image_height); return true;
     case GL_UNPACK_SKIP_IMAGES: put_int(s, ctx->unpack.skip_images); return true;
+    /* Per-fragment operations, clip planes, polygon offset/stipple, raster position, pixel transfer
+     * (fragment-operations area; state in fragment/fragops_state.h) */
+    case GL_SCISSOR_TEST:        put_int(s, ctx->ops.scissor_test); return true;
+    case GL_SCISSOR_BOX:         put_ints(s, 4, ctx->ops.scissor); return true;
+    case GL_ALPHA_TEST:          put_int(s, ctx->ops.alpha_test); return true;
+    case GL_ALPHA_TEST_FUNC:     put_int(s, (GLint)ctx->ops.alpha_func); return true;
+    case GL_ALPHA_TEST_REF:      put_floats(s, KIND_SCALED, 1, &ctx->ops.alpha_ref); return true;
+    case GL_STENCIL_TEST:        put_int(s, ctx->ops.stencil_test); return true;
+    case GL_STENCIL_FUNC:        put_int(s, (GLint)ctx->ops.stencil[0].func); return true;
+    case GL_STENCIL_REF:         put_int(s, ctx->ops.stencil[0].ref); return true;
+    case GL_STENCIL_VALUE_MASK:  put_int(s, (GLint)ctx->ops.stencil[0].value_mask); return true;
+    case GL_STENCIL_WRITEMASK:   put_int(s, (GLint)ctx->ops.stencil[0].write_mask); return true;
+    case GL_STENCIL_FAIL:        put_int(s, (GLint)ctx->ops.stencil[0].fail); return true;
+    case GL_STENCIL_PASS_DEPTH_FAIL: put_int(s, (GLint)ctx->ops.stencil[0].zfail); return true;
+    case GL_STENCIL_PASS_DEPTH_PASS: put_int(s, (GLint)ctx->ops.stencil[0].zpass); return true;
+    case GL_STENCIL_BACK_FUNC:   put_int(s, (GLint)ctx->ops.stencil[1].func); return true;
+    case GL_STENCIL_BACK_REF:    put_int(s, ctx->ops.stencil[1].ref); return true;
+    case GL_STENCIL_BACK_VALUE_MASK: put_int(s, (GLint)ctx->ops.stencil[1].value_mask); return true;
+    case GL_STENCIL_BACK_WRITEMASK:  put_int(s, (GLint)ctx->ops.stencil[1].write_mask); return true;
+    case GL_STENCIL_BACK_FAIL:   put_int(s, (GLint)ctx->ops.stencil[1].fail); return true;
+    case GL_STENCIL_BACK_PASS_DEPTH_FAIL: put_int(s, (GLint)ctx->ops.stencil[1].zfail); return true;
+    case GL_STENCIL_BACK_PASS_DEPTH_PASS: put_int(s, (GLint)ctx->ops.stencil[1].zpass); return true;
+    case GL_STENCIL_CLEAR_VALUE: put_int(s, ctx->ops.clear_stencil); return true;
+    case GL_BLEND:               put_int(s, ctx->ops.blend); return true;
+    case GL_BLEND_SRC_RGB:       put_int(s, (GLint)ctx->ops.blend_src_rgb); return true;
+    case GL_BLEND_DST_RGB:       put_int(s, (GLint)ctx->ops.blend_dst_rgb); return true;
+    case GL_BLEND_SRC_ALPHA:     put_int(s, (GLint)ctx->ops.blend_src_a); return true;
+    case GL_BLEND_DST_ALPHA:     put_int(s, (GLint)ctx->ops.blend_dst_a); return true;
+    case GL_BLEND_EQUATION:      put_int(s, (GLint)ctx->ops.blend_eq_rgb); return true;
+    case GL_BLEND_EQUATION_ALPHA: put_int(s, (GLint)ctx->ops.blend_eq_a); return true;
+    case GL_BLEND_COLOR:         put_floats(s, KIND_SCALED, 4, ctx->ops.blend_color); return true;
+    case GL_COLOR_LOGIC_OP:      put_int(s, ctx->ops.color_logic_op); return true;
+    case GL_INDEX_LOGIC_OP:      put_int(s, ctx->ops.index_logic_op); return true;
+    case GL_LOGIC_OP_MODE:       put_int(s, (GLint)ctx->ops.logic_op); return true;
+    case GL_COLOR_WRITEMASK: {
+        const GLint m[4] = { ctx->ops.color_mask[0], ctx->ops.color_mask[1], ctx->ops.color_mask[2], ctx->ops.color_mask[3] };
+        put_ints(s, 4, m);
+        return true;
+    }
+    case GL_INDEX_WRITEMASK:     put_int(s, (GLint)ctx->ops.index_mask); return true;
+    case GL_POLYGON_OFFSET_FILL: put_int(s, ctx->ops.offset_fill); return true;
+    case GL_POLYGON_OFFSET_LINE: put_int(s, ctx->ops.offset_line); return true;
+    case GL_POLYGON_OFFSET_POINT: put_int(s, ctx->ops.offset_point); return true;
+    case GL_POLYGON_OFFSET_FACTOR: put_floats(s, KIND_FLOAT, 1, &ctx->ops.offset_factor); return true;
+    case GL_POLYGON_OFFSET_UNITS: put_floats(s, KIND_FLOAT, 1, &ctx->ops.offset_units); return true;
+    case GL_POLYGON_STIPPLE:     put_int(s, ctx->ops.poly_stipple); return true;
+    case GL_CLIP_PLANE0: case GL_CLIP_PLANE1: case GL_CLIP_PLANE2: case GL_CLIP_PLANE3:
+    case GL_CLIP_PLANE4: case GL_CLIP_PLANE5: case GL_CLIP_PLANE0 + 6: case GL_CLIP_PLANE0 + 7:
+        put_int(s, ctx->ops.clip_on[pname - GL_CLIP_PLANE0]); return true;
+    case GL_CURRENT_RASTER_POSITION: put_floats(s, KIND_FLOAT, 4, ctx->ops.raster.win); return true;
+    case GL_CURRENT_RASTER_POSITION_VALID: put_int(s, ctx->ops.raster.valid); return true;
+    case GL_CURRENT_RASTER_COLOR: put_floats(s, KIND_SCALED, 4, ctx->ops.raster.color); return true;
+    case GL_CURRENT_RASTER_DISTANCE: put_floats(s, KIND_FLOAT, 1, &ctx->ops.raster.distance); return true;
+    case GL_CURRENT_RASTER_TEXTURE_COORDS:
+        put_floats(s, KIND_FLOAT, 4, ctx->ops.raster.texcoord[ctx->transform.active_texture]); return true;
+    case GL_ZOOM_X:              put_floats(s, KIND_FLOAT, 1, &ctx->ops.zoom_x); return true;
+    case GL_ZOOM_Y:              put_floats(s, KIND_FLOAT, 1, &ctx->ops.zoom_y); return true;
+    case GL_MAP_COLOR:           put_int(s, ctx->ops.map_color); return true;
+    case GL_MAP_STENCIL:         put_int(s, ctx->ops.map_stencil); return true;
+    case GL_INDEX_SHIFT:         put_int(s, ctx->ops.index_shift); return true;
+    case GL_INDEX_OFFSET:        put_int(s, ctx->ops.index_offset); return true;
+    case GL_RED_SCALE:           put_floats(s, KIND_FLOAT, 1, &ctx->ops.scale[0]); return true;
+    case GL_GREEN_SCALE:         put_floats(s, KIND_FLOAT, 1, &ctx->ops.scale[1]); return true;
+    case GL_BLUE_SCALE:          put_floats(s, KIND_FLOAT, 1, &ctx->ops.scale[2]); return true;
+    case GL_ALPHA_SCALE:         put_floats(s, KIND_FLOAT, 1, &ctx->ops.scale[3]); return true;
+    case GL_RED_BIAS:            put_floats(s, KIND_FLOAT, 1, &ctx->ops.bias[0]); return true;
+    case GL_GREEN_BIAS:          put_floats(s, KIND_FLOAT, 1, &ctx->ops.bias[1]); return true;
+    case GL_BLUE_BIAS:           put_floats(s, KIND_FLOAT, 1, &ctx->ops.bias[2]); return true;
+    case GL_ALPHA_BIAS:          put_floats(s, KIND_FLOAT, 1, &ctx->ops.bias[3]); return true;
+    case GL_DEPTH_SCALE:         put_floats(s, KIND_FLOAT, 1, &ctx->ops.depth_scale); return true;
+    case GL_DEPTH_BIAS:          put_floats(s, KIND_FLOAT, 1, &ctx->ops.depth_bias); return true;
+    case GL_PIXEL_MAP_I_TO_I_SIZE: case GL_PIXEL_MAP_S_TO_S_SIZE: case GL_PIXEL_MAP_I_TO_R_SIZE:
+    case GL_PIXEL_MAP_I_TO_G_SIZE: case GL_PIXEL_MAP_I_TO_B_SIZE: case GL_PIXEL_MAP_I_TO_A_SIZE:
+    case GL_PIXEL_MAP_R_TO_R_SIZE: case GL_PIXEL_MAP_G_TO_G_SIZE: case GL_PIXEL_MAP_B_TO_B_SIZE:
+    case GL_PIXEL_MAP_A_TO_A_SIZE:
+        put_int(s, ctx->ops.maps[pname - GL_PIXEL_MAP_I_TO_I_SIZE].size); return true;
+    case GL_MAX_PIXEL_MAP_TABLE: put_int(s, PIXELMAP_MAX); return true;
+    case GL_ACCUM_CLEAR_VALUE:   put_floats(s, KIND_SCALED, 4, ctx->ops.clear_accum); return true;
     default:
         break;
     }
