@@ -69,6 +69,7 @@ struct gl_context *context_create(struct gl_context *share)
     ctx->current.secondary_color[3] = 1.0f;
     ctx->current.edge_flag = GL_TRUE;
 
+    fragops_init(ctx);
     immediate_init(&ctx->immediate);
     arrays_init(&ctx->arrays);
     feedback_init(&ctx->feedback);

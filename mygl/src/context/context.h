@@ -22,6 +22,7 @@
 #include "dlist/dlist.h"
 #include "rasterize/span.h"
 #include "state/lines_points.h"
+#include "fragment/fragops_state.h"
 
 /* One matrix stack (modelview, projection, or one texture unit's). */
 struct matrix_stack {
@@ -106,6 +107,7 @@ struct gl_context {
     struct draw_state draw;           /* derived per draw */
     struct lines_points_state lines_points; /* points, lines, polygon modes (state/lines_points.h) */
     struct span *span;                /* scratch: the fragments being shaded */
+    struct fragops_state ops;         /* per-fragment operations and the pixel path */
 };
 
 /* The thread's current context (NULL if none). */

@@ -20,8 +20,12 @@ static void draw_quad_tris(struct gl_context *ctx, int kind, const struct vertex
     ctx->draw.vary_mask |= VARYMASK_AA;
     ctx->draw.smooth_kind = kind;
     ctx->polygon.cull_enabled = false;
+    /* These triangles are a point's or a line's: polygon stipple and offset do not apply. */
+    const bool was = ctx->ops.raster_non_polygon;
+    ctx->ops.raster_non_polygon = true;
     raster_triangle(ctx, a, b, c, c);
     raster_triangle(ctx, d, e, f, f);
+    ctx->ops.raster_non_polygon = was;
     ctx->draw.vary_mask = saved_mask;
     ctx->draw.smooth_kind = saved_kind;
     ctx->polygon.cull_enabled = saved_cull;

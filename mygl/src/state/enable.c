@@ -14,6 +14,15 @@ static bool *capability(struct gl_context *ctx, GLenum cap)
     case GL_POINT_SMOOTH:   return &ctx->lines_points.point_smooth;
     case GL_POINT_SPRITE:   return &ctx->lines_points.point_sprite;
     case GL_POLYGON_SMOOTH: return &ctx->lines_points.polygon_smooth;
+    default:            break;
+    }
+    /* per-fragment operations, clip planes, polygon offset and stipple, pixel maps */
+    {
+        bool *f = fragops_capability(ctx, cap);
+        if (f)
+            return f;
+    }
+    switch (cap) {
     default:            return NULL;
     }
 }

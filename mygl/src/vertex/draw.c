@@ -47,7 +47,8 @@ static bool any_clipped(const struct vertex *v, int count)
 
 /* llvmpipe sends a draw through the draw module's pipeline (instead of straight to setup) when a
  * vertex needs clipping; the order of some decompositions depends on it.  (The state-dependent
- * reasons, feedback included, send the whole draw to vertex/draw_pipe.c instead.) */
+ * reasons, feedback and fragops_needs_pipeline() included, send the whole draw to
+ * vertex/draw_pipe.c instead.) */
 static bool uses_draw_pipeline(const struct gl_context *ctx, const struct vertex *v, int count)
 {
     (void)ctx;

@@ -22,6 +22,7 @@
 #include "context/context.h"
 #include "rasterize/line.h"
 #include "rasterize/triangle.h"
+#include "rasterize/polygon_offset.h"
 #include "state/lines_points.h"
 
 #include <math.h>
@@ -40,7 +41,7 @@ bool draw_pipe_takes(const struct gl_context *ctx, GLenum mode)
         return true;
     if (ctx->feedback.render_mode != GL_RENDER)   /* st's feedback/select stage sits in this pipeline */
         return true;
-    return lines_points_need_pipeline(ctx);
+    return fragops_needs_pipeline(ctx);   /* polygon modes, smooth points/lines, stipples */
 }
 
 /* ---- after clipping: points and lines ---------------------------------------------------- */
@@ -230,9 +231,18 @@ static void post_clip_tri(struct gl_context *ctx, const struct vertex *v0, const
         if (cull == GL_FRONT_AND_BACK || (cull == GL_FRONT && front) || (cull == GL_BACK && !front))
             return;
     }
-    /* (Polygon offset's per-vertex draw path belongs here: llvmpipe-fragment-facts §4.) */
     const GLenum mode = ctx->lines_points.polygon_mode[front ? 0 : 1];
-    if (mode == GL_FILL) {
+    if (mode != GL_FILL) {
+        /* The offset stage runs before the unfilled stage, per vertex, with the enable of the
+         * face's mode (llvmpipe-fragment-facts §4, draw path); filled triangles get theirs in
+         * raster_triangle. */
+        struct vertex ov[3] = { *v0, *v1, *v2 };
+        polygon_offset_vertices(ctx, mode, &ov[0], &ov[1], &ov[2]);
+        const struct vertex *pv = provoking == v0 ? &ov[0] : provoking == v1 ? &ov[1] : provoking == v2 ? &ov[2] : provoking;
+        unfilled_tri(ctx, &ov[0], &ov[1], &ov[2], flags, pv, mode, !front);
+        return;
+    }
+    {
         ctx->lines_points.stipple_counter = 0.0f;
         if (ctx->feedback.render_mode != GL_RENDER)
             feedback_triangle(ctx, v0, v1, v2);
@@ -240,7 +250,6 @@ static void post_clip_tri(struct gl_context *ctx, const struct vertex *v0, const
             raster_triangle(ctx, v0, v1, v2, provoking);
         return;
     }
-    unfilled_tri(ctx, v0, v1, v2, flags, provoking, mode, !front);
 }
 
 static void pipe_tri(struct gl_context *ctx, const struct vertex *a, const struct vertex *b,
