@@ -160,8 +160,10 @@ def check_workload(name, paths, libmygl, problem, tmp, frames, log):
                 dumps[cfg] = f.read()
         elif build == "mygl":
             if r["rc"] == 2:
-                rec["mygl_problem"] = "mygl renders a GL error (%s) where OSMesa gives %s" % (
-                    run["gl_error"], rec["runs"].get("osmesa-1t", {}).get("gl_error"))
+                said = [l.strip() for l in r["stderr"].splitlines() if l.strip()][:8]
+                rec["mygl_problem"] = "mygl renders a GL error (%s) where OSMesa gives %s%s" % (
+                    run["gl_error"], rec["runs"].get("osmesa-1t", {}).get("gl_error"),
+                    (": " + "; ".join(said)) if said else "")
             else:
                 rec["mygl_problem"] = "mygl build fails (exit %d): %s" % (
                     r["rc"], (r["stderr"].strip().splitlines() or ["no message"])[-1])
