@@ -16,8 +16,10 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
-# The oracle is bit-exact: no fused multiply-add contraction, never -ffast-math.
-add_compile_options(-ffp-contract=off -fno-fast-math)
+# The oracle is bit-exact: no fused multiply-add contraction, never -ffast-math.  -fno-math-errno (after
+# -fno-fast-math, which would turn errno back on) lets lrintf/sqrtf compile to single instructions with
+# the same IEEE results (round-to-nearest-even, correctly rounded square root); no errno is read anywhere.
+add_compile_options(-ffp-contract=off -fno-fast-math -fno-math-errno)
 add_compile_options(-Wall -Wextra)
 
 if(MYGL_SANITIZE)

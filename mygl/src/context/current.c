@@ -1,7 +1,8 @@
 /* current.c — the current context, one per thread (OSMesaMakeCurrent binds it). */
 #include "context/context.h"
 
-static _Thread_local struct gl_context *current_context;
+/* initial-exec: one TLS access per lookup, no __tls_get_addr call (as Mesa does for its dispatch). */
+static _Thread_local struct gl_context *current_context __attribute__((tls_model("initial-exec")));
 
 struct gl_context *context_current(void)
 {
