@@ -1,0 +1,10 @@
+# Runs bad_input_mygl: fails on a non-zero exit (a case crashed) or on any 'FAIL' line (an expectation).
+execute_process(COMMAND ${EXE} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+message("${out}")
+if(err)
+  message("stderr:\n${err}")
+endif()
+string(REGEX MATCHALL "FAIL [^\n]*" fails "${out}")
+if(NOT rc EQUAL 0 OR fails)
+  message(FATAL_ERROR "bad_input: exit status ${rc}; ${fails}")
+endif()
