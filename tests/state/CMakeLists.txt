@@ -10,3 +10,12 @@ if(MYGL_TESTS_HAVE_MYGL)
 else()
   mygl_tests_placeholder(state_vs_osmesa)
 endif()
+
+# misc_vs_osmesa: draw/read buffer names, hints, colour index and sample coverage state.
+mygl_tests_reference_exe(misc_dump_osmesa misc_dump.c)
+if(MYGL_TESTS_HAVE_MYGL)
+  mygl_tests_mygl_exe(misc_dump_mygl misc_dump.c)
+  mygl_tests_add_comparison(misc_vs_osmesa misc_dump misc_dump_osmesa misc_dump_mygl)
+else()
+  mygl_tests_placeholder(misc_vs_osmesa)
+endif()

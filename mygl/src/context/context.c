@@ -73,6 +73,7 @@ struct gl_context *context_create(struct gl_context *share)
     immediate_init(&ctx->immediate);
     arrays_init(&ctx->arrays);
     feedback_init(&ctx->feedback);
+    misc_state_init(&ctx->misc);
     lines_points_init(&ctx->lines_points);
     ctx->osmesa.y_up = true;
     return ctx;

@@ -20,6 +20,7 @@
 #include "vertex/arrays.h"
 #include "feedback/feedback.h"
 #include "dlist/dlist.h"
+#include "state/misc_state.h"
 #include "rasterize/span.h"
 #include "state/lines_points.h"
 #include "fragment/fragops_state.h"
@@ -104,6 +105,7 @@ struct gl_context {
     struct client_attrib_stack client_attrib;
     struct feedback_state feedback;   /* glRenderMode, feedback and selection */
     struct dlist_state dlist;         /* display lists */
+    struct misc_state misc;           /* hints, index, draw/read buffer, sample coverage */
     struct draw_state draw;           /* derived per draw */
     struct lines_points_state lines_points; /* points, lines, polygon modes (state/lines_points.h) */
     struct span *span;                /* scratch: the fragments being shaded */

@@ -97,8 +97,8 @@ void fragment_write_color(struct gl_context *ctx, struct span *sp)
     };
     const GLboolean *mask = o->color_mask;
     const bool all = mask[0] && mask[1] && mask[2] && mask[3];
-    if (!mask[0] && !mask[1] && !mask[2] && !mask[3])
-        return;
+    if ((!mask[0] && !mask[1] && !mask[2] && !mask[3]) || ctx->misc.draw_buffer == GL_NONE)
+        return;   /* nothing to write (glColorMask all off, or glDrawBuffer(GL_NONE)) */
     const bool logic = o->color_logic_op;
     const bool blend = !logic && o->blend;
     unsigned char k[4];

@@ -178,8 +178,6 @@ static bool fetch_state(const struct gl_context *ctx, GLenum pname, struct state
     case GL_INDEX_MODE:     put_int(s, 0); return true;
     case GL_DOUBLEBUFFER:   put_int(s, 0); return true;
     case GL_STEREO:         put_int(s, 0); return true;
-    case GL_DRAW_BUFFER:    put_int(s, GL_FRONT); return true;
-    case GL_READ_BUFFER:    put_int(s, GL_FRONT); return true;
     case GL_SUBPIXEL_BITS:  put_int(s, MYGL_SUBPIXEL_BITS); return true;
 
     /* Limits */
@@ -307,6 +305,19 @@ static bool fetch_state(const struct gl_context *ctx, GLenum pname, struct state
     case GL_ACCUM_CLEAR_VALUE:   put_floats(s, KIND_SCALED, 4, ctx->ops.clear_accum); return true;
     default:
         break;
+    }
+    /* Hints, colour index, draw/read buffers, sample coverage (misc_state.c). */
+    {
+        GLdouble v;
+        int n;
+        if (misc_state_get(ctx, pname, &v, &n)) {
+            const bool is_float = pname == GL_CURRENT_INDEX || pname == GL_INDEX_CLEAR_VALUE ||
+                                  pname == GL_SAMPLE_COVERAGE_VALUE;
+            s->kind = is_float ? KIND_FLOAT : KIND_INT;
+            s->count = n;
+            s->v[0] = v;
+            return true;
+        }
     }
     /* Vertex-array client state. */
     GLint array_value;
