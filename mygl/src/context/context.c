@@ -74,6 +74,8 @@ struct gl_context *context_create(struct gl_context *share)
     arrays_init(&ctx->arrays);
     feedback_init(&ctx->feedback);
     misc_state_init(&ctx->misc);
+    buffers_init(&ctx->buffers);
+    queries_init(&ctx->queries);
     lines_points_init(&ctx->lines_points);
     ctx->osmesa.y_up = true;
     return ctx;
@@ -85,6 +87,8 @@ void context_destroy(struct gl_context *ctx)
         return;
     immediate_free(&ctx->immediate);
     dlist_free(&ctx->dlist);
+    buffers_free(&ctx->buffers);
+    queries_free(&ctx->queries);
     framebuffer_free(&ctx->fb);
     free(ctx->osmesa.depth_copy);
     free(ctx->span);

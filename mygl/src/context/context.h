@@ -21,6 +21,8 @@
 #include "feedback/feedback.h"
 #include "dlist/dlist.h"
 #include "state/misc_state.h"
+#include "vertex/buffer_objects.h"
+#include "fragment/occlusion_query.h"
 #include "rasterize/span.h"
 #include "state/lines_points.h"
 #include "fragment/fragops_state.h"
@@ -106,6 +108,8 @@ struct gl_context {
     struct feedback_state feedback;   /* glRenderMode, feedback and selection */
     struct dlist_state dlist;         /* display lists */
     struct misc_state misc;           /* hints, index, draw/read buffer, sample coverage */
+    struct buffer_state buffers;      /* buffer objects and their bindings */
+    struct query_state queries;       /* occlusion queries */
     struct draw_state draw;           /* derived per draw */
     struct lines_points_state lines_points; /* points, lines, polygon modes (state/lines_points.h) */
     struct span *span;                /* scratch: the fragments being shaded */

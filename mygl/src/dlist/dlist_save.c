@@ -453,6 +453,7 @@ void dlist_compile_array_draw(struct gl_context *ctx, GLenum mode, GLsizei count
         if (m)
             *m = mode;
     }
+    arrays_resolve(ctx);
     for (GLsizei k = 0; k < count; k++) {
         struct array_vertex_record *v = (struct array_vertex_record *)(void *)
             dlist_append(ctx, DLOP_ARRAY_VERTEX, sizeof(struct array_vertex_record), 0);

@@ -4,6 +4,7 @@
  */
 #include "fragment/fragment.h"
 #include "context/context.h"
+#include "fragment/occlusion_query.h"
 
 void fragment_process_span(struct gl_context *ctx, struct span *sp)
 {
@@ -19,6 +20,7 @@ void fragment_process_span(struct gl_context *ctx, struct span *sp)
     fragment_alpha_test(ctx, sp);
     /* 4. stencil and depth tests  (§4.1.5, §4.1.6) */
     fragment_depth_stencil(ctx, sp);
+    queries_count_span(&ctx->queries, sp->count, sp->live);   /* GL_SAMPLES_PASSED */
     /* 5. blending, logic op, masks and the write (§4.1.8 - §4.2.2) */
     fragment_write_color(ctx, sp);
 }

@@ -321,7 +321,7 @@ static bool fetch_state(const struct gl_context *ctx, GLenum pname, struct state
     }
     /* Vertex-array client state. */
     GLint array_value;
-    if (arrays_get(ctx, pname, &array_value)) {
+    if (arrays_get(ctx, pname, &array_value) || buffers_get(ctx, pname, &array_value)) {
         put_int(s, array_value);
         return true;
     }

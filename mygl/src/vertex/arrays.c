@@ -10,6 +10,7 @@
 #include "vertex/attrib_convert.h"
 #include "vertex/draw.h"
 #include "dlist/dlist.h"
+#include "vertex/buffer_objects.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -36,8 +37,10 @@ static int type_bytes(GLenum type)
     }
 }
 
-static void set_pointer(struct client_array *arr, GLint size, GLenum type, GLsizei stride, const GLvoid *ptr)
+static void set_pointer_impl(struct gl_context *ctx, struct client_array *arr, GLint size, GLenum type,
+                            GLsizei stride, const GLvoid *ptr)
 {
+    arr->buffer = ctx->buffers.array_buffer;
     arr->size = size;
     arr->type = type;
     arr->stride = stride;
@@ -73,7 +76,7 @@ GLAPI void GLAPIENTRY glVertexPointer(GLint size, GLenum type, GLsizei stride, c
         return;
     }
     FLUSH_VERTICES(ctx);
-    set_pointer(&ctx->arrays.a[ARRAY_VERTEX], size, type, stride, ptr);
+    set_pointer_impl(ctx, &ctx->arrays.a[ARRAY_VERTEX], size, type, stride, ptr);
 }
 
 GLAPI void GLAPIENTRY glNormalPointer(GLenum type, GLsizei stride, const GLvoid *ptr)
@@ -82,7 +85,7 @@ GLAPI void GLAPIENTRY glNormalPointer(GLenum type, GLsizei stride, const GLvoid 
     if (!ctx)
         return;
     FLUSH_VERTICES(ctx);
-    set_pointer(&ctx->arrays.a[ARRAY_NORMAL], 3, type, stride, ptr);
+    set_pointer_impl(ctx, &ctx->arrays.a[ARRAY_NORMAL], 3, type, stride, ptr);
 }
 
 GLAPI void GLAPIENTRY glColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid *ptr)
@@ -96,7 +99,7 @@ GLAPI void GLAPIENTRY glColorPointer(GLint size, GLenum type, GLsizei stride, co
         return;
     }
     FLUSH_VERTICES(ctx);
-    set_pointer(&ctx->arrays.a[ARRAY_COLOR], size, type, stride, ptr);
+    set_pointer_impl(ctx, &ctx->arrays.a[ARRAY_COLOR], size, type, stride, ptr);
 }
 
 GLAPI void GLAPIENTRY glSecondaryColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid *ptr)
@@ -110,7 +113,7 @@ GLAPI void GLAPIENTRY glSecondaryColorPointer(GLint size, GLenum type, GLsizei s
         return;
     }
     FLUSH_VERTICES(ctx);
-    set_pointer(&ctx->arrays.a[ARRAY_SECONDARY_COLOR], size, type, stride, ptr);
+    set_pointer_impl(ctx, &ctx->arrays.a[ARRAY_SECONDARY_COLOR], size, type, stride, ptr);
 }
 
 GLAPI void GLAPIENTRY glFogCoordPointer(GLenum type, GLsizei stride, const GLvoid *ptr)
@@ -119,7 +122,7 @@ GLAPI void GLAPIENTRY glFogCoordPointer(GLenum type, GLsizei stride, const GLvoi
     if (!ctx)
         return;
     FLUSH_VERTICES(ctx);
-    set_pointer(&ctx->arrays.a[ARRAY_FOG_COORD], 1, type, stride, ptr);
+    set_pointer_impl(ctx, &ctx->arrays.a[ARRAY_FOG_COORD], 1, type, stride, ptr);
 }
 
 GLAPI void GLAPIENTRY glIndexPointer(GLenum type, GLsizei stride, const GLvoid *ptr)
@@ -129,7 +132,7 @@ GLAPI void GLAPIENTRY glIndexPointer(GLenum type, GLsizei stride, const GLvoid *
         return;
     FLUSH_VERTICES(ctx);
     /* Colour index values are kept as state; an RGBA context has no use for them when drawing. */
-    set_pointer(&ctx->arrays.a[ARRAY_INDEX], 1, type, stride, ptr);
+    set_pointer_impl(ctx, &ctx->arrays.a[ARRAY_INDEX], 1, type, stride, ptr);
 }
 
 GLAPI void GLAPIENTRY glEdgeFlagPointer(GLsizei stride, const GLvoid *ptr)
@@ -138,7 +141,7 @@ GLAPI void GLAPIENTRY glEdgeFlagPointer(GLsizei stride, const GLvoid *ptr)
     if (!ctx)
         return;
     FLUSH_VERTICES(ctx);
-    set_pointer(&ctx->arrays.a[ARRAY_EDGE_FLAG], 1, GL_UNSIGNED_BYTE, stride, ptr);
+    set_pointer_impl(ctx, &ctx->arrays.a[ARRAY_EDGE_FLAG], 1, GL_UNSIGNED_BYTE, stride, ptr);
 }
 
 GLAPI void GLAPIENTRY glTexCoordPointer(GLint size, GLenum type, GLsizei stride, const GLvoid *ptr)
@@ -151,7 +154,7 @@ GLAPI void GLAPIENTRY glTexCoordPointer(GLint size, GLenum type, GLsizei stride,
         return;
     }
     FLUSH_VERTICES(ctx);
-    set_pointer(&ctx->arrays.a[ARRAY_TEXCOORD0 + ctx->arrays.client_active_texture], size, type, stride, ptr);
+    set_pointer_impl(ctx, &ctx->arrays.a[ARRAY_TEXCOORD0 + ctx->arrays.client_active_texture], size, type, stride, ptr);
 }
 
 GLAPI void GLAPIENTRY glClientActiveTexture(GLenum texture)
@@ -166,17 +169,41 @@ GLAPI void GLAPIENTRY glClientActiveTexture(GLenum texture)
 
 /* ---- element fetch ----------------------------------------------------------------------- */
 
-static const GLubyte *element_address(const struct client_array *arr, GLint index)
+void arrays_resolve(struct gl_context *ctx)
 {
+    for (int i = 0; i < ARRAY_COUNT; i++) {
+        struct client_array *a = &ctx->arrays.a[i];
+        a->base = a->enabled ? buffers_resolve(ctx, a->buffer, a->pointer) : NULL;
+    }
+}
+
+/* The element's bytes, or NULL when there are none to read: no pointer, or (for a buffer object)
+ * an element outside the buffer — never a read out of bounds of memory the GL owns. */
+static const GLubyte *element_address(const struct gl_context *ctx, const struct client_array *arr, GLint index)
+{
+    if (!arr->base || index < 0)
+        return NULL;
     const int elem = arr->size * type_bytes(arr->type);
     const size_t stride = arr->stride ? (size_t)arr->stride : (size_t)elem;
-    return (const GLubyte *)arr->pointer + (size_t)index * stride;
+    const size_t offset = (size_t)index * stride;
+    if (arr->buffer) {
+        const struct buffer_object *o = buffers_lookup((struct buffer_state *)&ctx->buffers, arr->buffer);
+        if (!o)
+            return NULL;
+        const size_t start = (size_t)(arr->base - o->data);
+        if (start + offset + (size_t)elem > (size_t)o->size)
+            return NULL;
+    }
+    return arr->base + offset;
 }
 
 /* Read `n` components as float; `normalized` applies the integer colour/normal mapping. */
-static void read_components(const struct client_array *arr, GLint index, int n, bool normalized, GLfloat *out)
+static void read_components(const struct gl_context *ctx, const struct client_array *arr, GLint index, int n,
+                            bool normalized, GLfloat *out)
 {
-    const GLubyte *p = element_address(arr, index);
+    const GLubyte *p = element_address(ctx, arr, index);
+    if (!p)
+        return;   /* nothing readable: the values stay as they were */
     for (int c = 0; c < n; c++) {
         GLfloat v = 0.0f;
         switch (arr->type) {
@@ -203,33 +230,36 @@ void arrays_fetch(const struct gl_context *ctx, GLint index, struct current_attr
     a = &ar->a[ARRAY_COLOR];
     if (a->enabled) {
         GLfloat c[4] = { 0, 0, 0, 1 };
-        read_components(a, index, a->size, true, c);
+        read_components(ctx, a, index, a->size, true, c);
         memcpy(cur->color, c, sizeof(c));
     }
     a = &ar->a[ARRAY_SECONDARY_COLOR];
     if (a->enabled)
-        read_components(a, index, 3, true, cur->secondary_color);
+        read_components(ctx, a, index, 3, true, cur->secondary_color);
     a = &ar->a[ARRAY_NORMAL];
     if (a->enabled)
-        read_components(a, index, 3, true, cur->normal);
+        read_components(ctx, a, index, 3, true, cur->normal);
     a = &ar->a[ARRAY_FOG_COORD];
     if (a->enabled)
-        read_components(a, index, 1, false, &cur->fog_coord);
+        read_components(ctx, a, index, 1, false, &cur->fog_coord);
     a = &ar->a[ARRAY_EDGE_FLAG];
-    if (a->enabled)
-        cur->edge_flag = *element_address(a, index) ? GL_TRUE : GL_FALSE;
+    if (a->enabled) {
+        const GLubyte *e = element_address(ctx, a, index);
+        if (e)
+            cur->edge_flag = *e ? GL_TRUE : GL_FALSE;
+    }
     for (int u = 0; u < MYGL_MAX_TEXTURE_UNITS; u++) {
         a = &ar->a[ARRAY_TEXCOORD0 + u];
         if (a->enabled) {
             GLfloat t[4] = { 0, 0, 0, 1 };
-            read_components(a, index, a->size, false, t);
+            read_components(ctx, a, index, a->size, false, t);
             memcpy(cur->texcoord[u], t, sizeof(t));
         }
     }
     a = &ar->a[ARRAY_VERTEX];
     pos[0] = pos[1] = pos[2] = 0.0f;
     pos[3] = 1.0f;
-    read_components(a, index, a->size, false, pos);
+    read_components(ctx, a, index, a->size, false, pos);
 }
 
 GLAPI void GLAPIENTRY glArrayElement(GLint i)
@@ -247,6 +277,7 @@ GLAPI void GLAPIENTRY glArrayElement(GLint i)
     }
     GLfloat pos[4];
     struct current_attribs cur;
+    arrays_resolve(ctx);
     arrays_fetch(ctx, i, &cur, pos);
     ctx->current = cur;
     if (ctx->arrays.a[ARRAY_VERTEX].enabled)
@@ -273,6 +304,7 @@ static void draw_elements_common(struct gl_context *ctx, GLenum mode, GLsizei co
             return;
     }
     FLUSH_VERTICES(ctx);
+    arrays_resolve(ctx);
     struct vertex *verts = malloc((size_t)count * sizeof(*verts));
     if (!verts) {
         gl_error(ctx, GL_OUT_OF_MEMORY);
@@ -334,7 +366,20 @@ static void draw_elements(struct gl_context *ctx, GLenum mode, GLsizei count, GL
         gl_error(ctx, GL_INVALID_VALUE);
         return;
     }
-    if (!indices || count == 0)
+    if (count == 0)
+        return;
+    /* With an element array buffer bound, `indices` is an offset into it. */
+    const size_t index_bytes = (size_t)count * (type == GL_UNSIGNED_BYTE ? 1u : type == GL_UNSIGNED_SHORT ? 2u : 4u);
+    const GLuint ebo = ctx->buffers.element_array_buffer;
+    if (ebo) {
+        const struct buffer_object *o = buffers_lookup(&ctx->buffers, ebo);
+        if (!o || o->mapped || (uintptr_t)indices + index_bytes > (uintptr_t)o->size) {
+            gl_error(ctx, GL_INVALID_OPERATION);
+            return;
+        }
+    }
+    indices = buffers_resolve(ctx, ebo, indices);
+    if (!indices)
         return;
     GLuint *idx = widen_indices(ctx, count, type, indices);
     if (!idx)

@@ -19,7 +19,9 @@ struct client_array {
     GLint size;            /* components */
     GLenum type;
     GLsizei stride;        /* as given (0 = tightly packed) */
-    const GLvoid *pointer;
+    const GLvoid *pointer;     /* a client pointer, or an offset into `buffer` */
+    GLuint buffer;             /* GL_ARRAY_BUFFER bound when the pointer was set (0: none) */
+    const GLubyte *base;       /* resolved for the draw being built (arrays_resolve) */
 };
 
 /* Which array is which. */
@@ -59,6 +61,9 @@ struct client_attrib_stack {
 struct vertex;
 
 void arrays_init(struct client_arrays *arrays);
+
+/* Resolve every enabled array's data pointer (client memory or buffer object) before fetching. */
+void arrays_resolve(struct gl_context *ctx);
 
 /* The attribute values and position of array element `index` (current values where an array is off). */
 struct current_attribs;

@@ -1,0 +1,10 @@
+# buffers_vs_osmesa: buffer objects and occlusion queries, one source built for mygl and OSMesa.
+include(${CMAKE_CURRENT_SOURCE_DIR}/../matrix/dual_build.cmake)
+mygl_tests_reference_exe(buffers_dump_osmesa buffers_dump.c)
+mygl_tests_add_determinism(buffers_dump_osmesa_runs buffers_dump buffers_dump_osmesa)
+if(MYGL_TESTS_HAVE_MYGL)
+  mygl_tests_mygl_exe(buffers_dump_mygl buffers_dump.c)
+  mygl_tests_add_comparison(buffers_vs_osmesa buffers_dump buffers_dump_osmesa buffers_dump_mygl)
+else()
+  mygl_tests_placeholder(buffers_vs_osmesa)
+endif()
