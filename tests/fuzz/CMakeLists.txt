@@ -8,22 +8,15 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/../matrix/dual_build.cmake)
 # Divergences that are known mygl bugs, left out of the passing runs (each one is listed, with its cause and a
 # reduced reproducer in regressions/known/, in docs/fuzzing.md). Remove a flag when its bug is fixed.
 set(MYGL_FUZZ_KNOWN_OFF
-    --disable render_mode       # known 1: glClear in GL_SELECT / GL_FEEDBACK mode clears
     --disable provoking_first   # known 2: flat shading ignores GL_FIRST_VERTEX_CONVENTION
     --disable read_depth        # known 4: glReadPixels(GL_DEPTH_COMPONENT, bad type) without depth buffer: error order
-    --disable lines_points      # known L2: lines read the uninitialised span.stipple (UBSan/ASan trees fail)
-    --disable read_bitmap       # known 3: glReadPixels(type GL_BITMAP) gives GL_INVALID_OPERATION
-    --disable draw_error_order  # known 5: count < 0 with a bad mode/type: GL_INVALID_ENUM, Mesa GL_INVALID_VALUE
     --disable nonfinite_coords  # known 6: NaN / Inf / huge vertex coordinates rasterize differently
     --disable nonfinite_matrix  # known 7: NaN / Inf matrix arguments give other matrix bits
     --disable nonfinite_colors  # known 8: a NaN colour component is written as 255, llvmpipe writes 0
     --disable read_badformat    # Mesa quirk, not a mygl bug: unknown format gives INVALID_OPERATION
     CACHE INTERNAL "")
 # The same for the libFuzzer target (comma-separated, passed as MYGL_FUZZ_DISABLE).
-set(MYGL_LIBFUZZER_KNOWN_OFF
-    "lines_points"              # known L1: NaN/Inf point and line window coordinates converted to int (UB,
-                                # rasterize/line.h:23); known L2: lines read the uninitialised span.stipple
-    CACHE INTERNAL "")
+set(MYGL_LIBFUZZER_KNOWN_OFF "" CACHE INTERNAL "")   # L1 and L2 (lines and points) are fixed
 set(MYGL_FUZZ_EXTRA_OFF "" CACHE STRING "More generator options for fuzz_vs_osmesa_short (e.g. --disable prim)")
 set(_fuzz_off ${MYGL_FUZZ_KNOWN_OFF} ${MYGL_FUZZ_EXTRA_OFF})
 

@@ -43,8 +43,8 @@ GLAPI void GLAPIENTRY glClear(GLbitfield mask)
     FLUSH_VERTICES(ctx);
     bitmap_cache_flush(ctx);
     struct framebuffer *fb = &ctx->fb;
-    if (!fb->color)
-        return;
+    if (!fb->color || ctx->feedback.render_mode != GL_RENDER)
+        return;   /* glClear does nothing in feedback and selection modes (as Mesa's _mesa_Clear) */
     const struct fragops_state *o = &ctx->ops;
     int r[4];
     fragment_scissor_rect(ctx, r);

@@ -105,6 +105,10 @@ GLAPI void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei heig
             read_depth_stencil(ctx, x, y, width, height, format, type, pixels);
         return;
     }
+    if (type == GL_BITMAP && format != GL_COLOR_INDEX) {
+        gl_error(ctx, GL_INVALID_ENUM);   /* GL_BITMAP goes only with index formats */
+        return;
+    }
     const int comps = format_components(format);
     const int size = type_size(type);
     if (comps == 0 || size == 0) {

@@ -72,6 +72,10 @@ static void coef(struct plane *p, const struct line_coef *lc, float a1, float a2
 void raster_line(struct gl_context *ctx, const struct vertex *v1, const struct vertex *v2,
                  int width, const struct vertex *provoking)
 {
+    /* A non-finite or out-of-range window position cannot be snapped: nothing is drawn. */
+    if (!lp_snappable(v1->win[0]) || !lp_snappable(v1->win[1]) || !lp_snappable(v2->win[0]) ||
+        !lp_snappable(v2->win[1]))
+        return;
     float dx = v1->win[0] - v2->win[0];
     float dy = v1->win[1] - v2->win[1];
     const float area = dx * dx + dy * dy;
@@ -265,7 +269,7 @@ void raster_line(struct gl_context *ctx, const struct vertex *v1, const struct v
             const int slot = group * 4 + c;
             const int k = count++;
             dst[k] = (unsigned char)slot;
-            constant[k] = flat && is_color;
+            constant[k] = (flat && is_color) || (ctx->draw.uniform_vary_mask & (1u << group));
             if (constant[k])
                 value[k] = provoking->vary[slot];
             else
@@ -283,6 +287,7 @@ void raster_line(struct gl_context *ctx, const struct vertex *v1, const struct v
         const float fy = (float)yy;
         for (int64_t start = lo; start <= hi; start += SPAN_MAX) {
             const int n = (hi - start + 1) < SPAN_MAX ? (int)(hi - start + 1) : SPAN_MAX;
+            sp->stipple = false;   /* polygon stipple is for polygons */
             sp->x = (int)start;
             sp->y = (int)yy;
             sp->count = n;

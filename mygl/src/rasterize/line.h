@@ -5,6 +5,8 @@
 #ifndef MYGL_LINE_H
 #define MYGL_LINE_H
 
+#include <stdbool.h>
+
 #include "vertex/vertex.h"
 
 struct gl_context;
@@ -16,6 +18,13 @@ void raster_line(struct gl_context *ctx, const struct vertex *v1, const struct v
 
 /* Rasterise an aliased (legacy, non-sprite) point of the given size. */
 void raster_point(struct gl_context *ctx, const struct vertex *v, float size);
+
+/* Whether 256 * f can be snapped to the fixed-point grid without overflow (false for NaN, Inf and
+ * positions millions of pixels away, which clipping keeps from happening for real geometry). */
+static inline bool lp_snappable(float f)
+{
+    return f > -4194304.0f && f < 4194304.0f;
+}
 
 /* util_iround: round half away from zero, each step in float as the C code evaluates it. */
 static inline int lp_iround(float f)

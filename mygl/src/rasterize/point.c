@@ -13,6 +13,8 @@
 
 void raster_point(struct gl_context *ctx, const struct vertex *v, float size)
 {
+    if (!lp_snappable(v->win[0]) || !lp_snappable(v->win[1]))
+        return;   /* a non-finite or out-of-range position cannot be snapped: nothing is drawn */
     if (size > 255.0f)       /* LP_MAX_POINT_WIDTH */
         size = 255.0f;
     const int x0 = lp_iround(256.0f * v->win[0]);
@@ -52,6 +54,7 @@ void raster_point(struct gl_context *ctx, const struct vertex *v, float size)
             sp->y = yy;
             sp->count = n;
             sp->front_facing = true;
+            sp->stipple = false;   /* polygon stipple is for polygons */
             sp->vary_mask = ctx->draw.vary_mask;
             for (int i = 0; i < n; i++) {
                 sp->z[i] = z;

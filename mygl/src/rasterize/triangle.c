@@ -225,7 +225,8 @@ void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const stru
             const int src = is_color ? slot + color_offset : slot;
             const int k = ts.count++;
             ts.dst[k] = (unsigned char)slot;
-            ts.constant[k] = flat && is_color;
+            /* Flat colours, and varyings that are a uniform for the draw (draw.h), are constant. */
+            ts.constant[k] = (flat && is_color) || (ctx->draw.uniform_vary_mask & (1u << group));
             if (ts.constant[k]) {
                 ts.value[k] = provoking->vary[src];
             } else {

@@ -169,6 +169,33 @@ GLAPI void GLAPIENTRY glClientActiveTexture(GLenum texture)
 
 /* ---- element fetch ----------------------------------------------------------------------- */
 
+/* The inputs no enabled array supplies: they come from the current values, as uniforms. */
+static unsigned arrays_uniform_attribs(const struct gl_context *ctx)
+{
+    const struct client_array *a = ctx->arrays.a;
+    unsigned per_vertex = 0;
+    if (a[ARRAY_COLOR].enabled) per_vertex |= ATTRIB_COLOR0;
+    if (a[ARRAY_SECONDARY_COLOR].enabled) per_vertex |= ATTRIB_COLOR1;
+    if (a[ARRAY_NORMAL].enabled) per_vertex |= ATTRIB_NORMAL;
+    if (a[ARRAY_FOG_COORD].enabled) per_vertex |= ATTRIB_FOG;
+    for (int u = 0; u < MYGL_MAX_TEXTURE_UNITS; u++)
+        if (a[ARRAY_TEXCOORD0 + u].enabled)
+            per_vertex |= ATTRIB_TEX0 << u;
+    return ATTRIB_ALL & ~per_vertex;
+}
+
+/* Every enabled array has data to read: a buffer object, or a non-NULL client pointer.  (Mesa reads
+ * address 0 and crashes; mygl refuses the draw with GL_INVALID_OPERATION.) */
+static bool arrays_pointers_valid(const struct gl_context *ctx)
+{
+    for (int i = 0; i < ARRAY_COUNT; i++) {
+        const struct client_array *a = &ctx->arrays.a[i];
+        if (a->enabled && i != ARRAY_INDEX && !a->buffer && !a->pointer)
+            return false;
+    }
+    return true;
+}
+
 void arrays_resolve(struct gl_context *ctx)
 {
     for (int i = 0; i < ARRAY_COUNT; i++) {
@@ -297,6 +324,10 @@ static void draw_elements_common(struct gl_context *ctx, GLenum mode, GLsizei co
 {
     if (count == 0 || !ctx->arrays.a[ARRAY_VERTEX].enabled)
         return;
+    if (!arrays_pointers_valid(ctx)) {
+        gl_error(ctx, GL_INVALID_OPERATION);   /* an enabled client array has a NULL pointer */
+        return;
+    }
     if (ctx->dlist.compiling) {
         /* Array draws are compiled as the vertices they produce (GL 1.5 §5.4). */
         dlist_compile_array_draw(ctx, mode, count, indices, first);
@@ -319,6 +350,7 @@ static void draw_elements_common(struct gl_context *ctx, GLenum mode, GLsizei co
     }
     const struct immediate_prim prim = { mode, 0, count };
     ctx->draw.indexed = indices != NULL;
+    ctx->draw.uniform_attribs = arrays_uniform_attribs(ctx);
     draw_prims(ctx, verts, count, &prim, 1);
     ctx->draw.indexed = false;
     free(verts);
@@ -327,12 +359,13 @@ static void draw_elements_common(struct gl_context *ctx, GLenum mode, GLsizei co
 GLAPI void GLAPIENTRY glDrawArrays(GLenum mode, GLint first, GLsizei count)
 {
     GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
-    if (!valid_mode(mode)) {
-        gl_error(ctx, GL_INVALID_ENUM);
-        return;
-    }
+    /* Mesa checks the counts before the mode. */
     if (count < 0 || first < 0) {
         gl_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    if (!valid_mode(mode)) {
+        gl_error(ctx, GL_INVALID_ENUM);
         return;
     }
     draw_elements_common(ctx, mode, count, NULL, first);
@@ -358,12 +391,13 @@ static GLuint *widen_indices(struct gl_context *ctx, GLsizei count, GLenum type,
 
 static void draw_elements(struct gl_context *ctx, GLenum mode, GLsizei count, GLenum type, const GLvoid *indices)
 {
-    if (!valid_mode(mode) || (type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT && type != GL_UNSIGNED_INT)) {
-        gl_error(ctx, GL_INVALID_ENUM);
-        return;
-    }
+    /* Mesa checks the count before the mode and the index type. */
     if (count < 0) {
         gl_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    if (!valid_mode(mode) || (type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT && type != GL_UNSIGNED_INT)) {
+        gl_error(ctx, GL_INVALID_ENUM);
         return;
     }
     if (count == 0)

@@ -23,6 +23,12 @@ struct draw_state {
     unsigned vary_mask;        /* VARYMASK_* of the varyings this draw produces */
     bool two_sided;            /* back-facing triangles take the BCOLOR slots */
     bool indexed;              /* an indexed draw (glDrawElements): quads always decompose */
+    unsigned uniform_attribs;  /* ATTRIB_* inputs no vertex of the draw specified (vertex.h) */
+    /* VARYMASK_* varyings that are a copy of such a uniform input: Mesa's fixed-function vertex
+     * program reads them from state and NIR's varying linking folds the constant into the fragment
+     * shader, so llvmpipe does not interpolate them (measured: a constant glColor under perspective
+     * is exact, not plane(c/w)*w). */
+    unsigned uniform_vary_mask;
     int smooth_kind;           /* SMOOTH_NONE/POINT/LINE: which coverage VARY_AA feeds (draw_pipe.h) */
 };
 

@@ -158,8 +158,7 @@ static void pipe_point(struct gl_context *ctx, const struct vertex *v)
 
 static void pipe_line(struct gl_context *ctx, const struct vertex *a, const struct vertex *b, unsigned flags)
 {
-    if (flags & RESET_STIPPLE)
-        feedback_new_primitive(ctx);   /* the next feedback line token is GL_LINE_RESET_TOKEN */
+    /* (Real lines never produce GL_LINE_RESET_TOKEN in Mesa's feedback, only polygon edges do.) */
     const unsigned or_mask = a->clipmask | b->clipmask;
     /* The provoking vertex of a line is its last (flat shading copies its colour). */
     if (or_mask == 0) {
@@ -256,7 +255,7 @@ static void pipe_tri(struct gl_context *ctx, const struct vertex *a, const struc
                      const struct vertex *c, unsigned flags)
 {
     if (flags & RESET_STIPPLE)
-        feedback_new_primitive(ctx);
+        feedback_new_primitive(ctx);   /* the next edge in feedback is GL_LINE_RESET_TOKEN */
     const unsigned or_mask = a->clipmask | b->clipmask | c->clipmask;
     if (or_mask == 0) {
         post_clip_tri(ctx, a, b, c, flags, c);

@@ -87,13 +87,17 @@ void immediate_flush(struct gl_context *ctx)
 {
     struct immediate *im = &ctx->immediate;
     if (im->prim_count == 0 || im->inside) {
-        if (!im->inside)
+        if (!im->inside) {
             im->count = 0;
+            im->per_vertex_attribs = 0;
+        }
         return;
     }
     ctx->draw.indexed = im->from_list;   /* display lists play back as indexed draws */
+    ctx->draw.uniform_attribs = ATTRIB_ALL & ~im->per_vertex_attribs;
     draw_prims(ctx, im->verts, im->count, im->prims, im->prim_count);
     ctx->draw.indexed = false;
+    im->per_vertex_attribs = 0;
     im->prim_count = 0;
     im->count = 0;
 }
@@ -153,6 +157,7 @@ VERTEX_FAMILY(d, GLdouble)
 
 static void set_color(struct gl_context *ctx, GLfloat r, GLfloat g, GLfloat b, GLfloat a)
 {
+    immediate_attrib_set(&ctx->immediate, ATTRIB_COLOR0);
     ctx->current.color[0] = r;
     ctx->current.color[1] = g;
     ctx->current.color[2] = b;

@@ -43,6 +43,16 @@ enum {
     VARYMASK_AA = 1u << (VARY_AA / 4),      /* only while drawing smooth points and lines */
 };
 
+/* Vertex inputs, for tracking which ones vary within a draw. */
+enum {
+    ATTRIB_COLOR0 = 1u << 0,
+    ATTRIB_COLOR1 = 1u << 1,
+    ATTRIB_NORMAL = 1u << 2,
+    ATTRIB_FOG = 1u << 3,
+    ATTRIB_TEX0 = 1u << 4,                  /* unit u: ATTRIB_TEX0 << u */
+    ATTRIB_ALL = (ATTRIB_TEX0 << MYGL_MAX_TEXTURE_UNITS) - 1
+};
+
 /* The attributes a glVertex call latches. */
 struct current_attribs {
     GLfloat color[4];
@@ -86,7 +96,18 @@ struct immediate {
     int count, capacity;
     struct immediate_prim prims[IMMEDIATE_MAX_PRIMS];
     int prim_count;
+    /* ATTRIB_* inputs that are per-vertex in this batch: set when glColor etc. is called inside
+     * glBegin/glEnd or while vertices are pending (Mesa's vbo then adds the attribute to the vertex
+     * format); an input never set that way is a uniform for the batch's draw. */
+    unsigned per_vertex_attribs;
 };
+
+/* Note that the input `attrib` was just set (glColor, glNormal, glTexCoord, ...). */
+static inline void immediate_attrib_set(struct immediate *im, unsigned attrib)
+{
+    if (im->inside || im->count > 0)
+        im->per_vertex_attribs |= attrib;
+}
 
 struct gl_context;
 

@@ -51,6 +51,8 @@ void vertex_stage_prepare(struct gl_context *ctx)
     bitmap_cache_flush(ctx);                      /* st's bitmap cache draws before anything else */
     ctx->draw.vary_mask = VARYMASK_COLOR0;
     ctx->draw.two_sided = false;
+    /* Unlit, the primary colour output is a plain copy of the colour input. */
+    ctx->draw.uniform_vary_mask = (ctx->draw.uniform_attribs & ATTRIB_COLOR0) ? VARYMASK_COLOR0 : 0;
 }
 
 void draw_window_position(const struct viewport_xform *vp, struct vertex *v)
@@ -61,12 +63,12 @@ void draw_window_position(const struct viewport_xform *vp, struct vertex *v)
     v->win[3] = oow;
 }
 
-/* Vertex colour clamp (GL_CLAMP_VERTEX_COLOR) as llvmpipe's min-then-max evaluates it: NaN gives 1
- * (llvmpipe-lighting-facts §6). */
+/* Vertex colour clamp (GL_CLAMP_VERTEX_COLOR) of an unlit colour: a NaN component comes out 0, as
+ * llvmpipe writes it for a NaN glColor (differential fuzzer, known case k8); lit colours clamp NaN
+ * to 1 (llvmpipe-lighting-facts §6). */
 static inline float clamp01(float c)
 {
-    const float t = c < 1.0f ? c : 1.0f;
-    return t > 0.0f ? t : 0.0f;
+    return c > 0.0f ? (c < 1.0f ? c : 1.0f) : 0.0f;
 }
 
 void vertex_stage_run(struct gl_context *ctx, struct vertex *verts, int count)

@@ -1,0 +1,12 @@
+# feedback_vs_osmesa, feedback_lines_vs_osmesa: GL_FEEDBACK and GL_SELECT output compared with OSMesa.
+include(${CMAKE_CURRENT_SOURCE_DIR}/../matrix/dual_build.cmake)
+foreach(name feedback_dump feedback_lines)
+  mygl_tests_reference_exe(${name}_osmesa ${name}.c)
+  target_link_libraries(${name}_osmesa PRIVATE PkgConfig::MESA_GLU)
+  if(MYGL_TESTS_HAVE_MYGL)
+    mygl_tests_mygl_exe(${name}_mygl ${name}.c)
+    mygl_tests_add_comparison(${name}_vs_osmesa ${name} ${name}_osmesa ${name}_mygl)
+  else()
+    mygl_tests_placeholder(${name}_vs_osmesa)
+  endif()
+endforeach()
