@@ -1,0 +1,16 @@
+# GLU tests: call-recording comparisons with Mesa's GLU 9.0.2, tessellator coverage, unit tests.
+add_executable(glu_compare_logs compare_logs.c)
+
+# One source, two programs: against Mesa's libGLU and against libmygl.  The programs define the GL
+# entry points themselves (glu_call_log.h) and export them, so both GLU libraries' calls land there.
+function(glu_log_pair name)
+  add_executable(${name}_mesa ${name}.c)
+  target_link_libraries(${name}_mesa PRIVATE PkgConfig::MESA_GLU m)
+  add_executable(${name}_mygl ${name}.c)
+  target_link_libraries(${name}_mygl PRIVATE mygl m)
+  set_target_properties(${name}_mesa ${name}_mygl PROPERTIES ENABLE_EXPORTS ON)
+endfunction()
+
+glu_log_pair(glu_quadrics_log)
+add_test(NAME glu_quadrics_vs_mesa
+  COMMAND glu_compare_logs $<TARGET_FILE:glu_quadrics_log_mesa> $<TARGET_FILE:glu_quadrics_log_mygl>)
