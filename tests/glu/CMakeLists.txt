@@ -14,3 +14,7 @@ endfunction()
 glu_log_pair(glu_quadrics_log)
 add_test(NAME glu_quadrics_vs_mesa
   COMMAND glu_compare_logs $<TARGET_FILE:glu_quadrics_log_mesa> $<TARGET_FILE:glu_quadrics_log_mygl>)
+
+glu_log_pair(glu_misc_log)
+add_test(NAME glu_misc_vs_mesa
+  COMMAND glu_compare_logs $<TARGET_FILE:glu_misc_log_mesa> $<TARGET_FILE:glu_misc_log_mygl>)

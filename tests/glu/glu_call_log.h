@@ -32,4 +32,16 @@ void glMultMatrixd(const GLdouble *m)
         printf(" %a", m[i]);
     printf("\n");
 }
+void glMultMatrixf(const GLfloat *m)
+{
+    LOGF("MultMatrixf");
+    for (int i = 0; i < 16; i++)
+        printf(" %a", m[i]);
+    printf("\n");
+}
+void glTranslated(GLdouble x, GLdouble y, GLdouble z) { LOGF("Translated %a %a %a\n", x, y, z); }
+void glOrtho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f)
+{
+    LOGF("Ortho %a %a %a %a %a %a\n", l, r, b, t, n, f);
+}
 #endif
