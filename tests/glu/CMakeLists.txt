@@ -18,3 +18,9 @@ add_test(NAME glu_quadrics_vs_mesa
 glu_log_pair(glu_misc_log)
 add_test(NAME glu_misc_vs_mesa
   COMMAND glu_compare_logs $<TARGET_FILE:glu_misc_log_mesa> $<TARGET_FILE:glu_misc_log_mygl>)
+
+# The tessellator: coverage of the triangles (and boundary loops) compared with Mesa's GLU, plus the
+# API behaviour (errors, properties, _DATA callbacks).
+glu_log_pair(glu_tess_cover)
+add_test(NAME glu_tess_coverage_vs_mesa
+  COMMAND glu_compare_logs $<TARGET_FILE:glu_tess_cover_mesa> $<TARGET_FILE:glu_tess_cover_mygl>)
