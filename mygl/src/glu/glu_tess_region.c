@@ -4,7 +4,9 @@
  *   1. vertices with identical (s, t) are merged (combine callback, as GLU does);
  *   2. every pair of edges is intersected: crossings create vertices through the combine callback
  *      (weights from L1 distances, as GLU's), vertices lying on another edge split it; repeated
- *      until no crossing remains, so the edges form a planar graph;
+ *      until no crossing remains, so the edges form a planar graph.  Points closer than 1e-10 of
+ *      the polygon's extent to a line count as on it, and crossings that close to one found in
+ *      the same pass reuse it, so concurrent edges meet in one vertex;
  *   3. coincident edges are merged into one with a signed multiplicity; the winding number on each
  *      side of each edge is found by casting a ray from its midpoint;
  *   4. edges with "inside" on exactly one side are the boundary; they are chained into loops with the
@@ -56,6 +58,8 @@ struct region {
     int *nverts, *cap;
     tess_combine_fn combine;
     void *combine_ctx;
+    double eps;       /* snapping distance: 1e-10 of the extent */
+    int pass_first;   /* first vertex created by the current intersection pass */
 };
 
 static inline double orient(const struct tess_vertex *a, const struct tess_vertex *b,
@@ -162,6 +166,10 @@ static int make_intersection(struct region *r, int a, int b, int c, int d)
     struct tess_vertex x = { { 0, 0, 0 }, 0, 0, NULL, false };
     x.s = v[a].s + u * (v[b].s - v[a].s);
     x.t = v[a].t + u * (v[b].t - v[a].t);
+    /* several edges through one point: reuse the crossing found first */
+    for (int k = r->pass_first; k < *r->nverts; k++)
+        if (fabs(v[k].s - x.s) + fabs(v[k].t - x.t) <= r->eps)
+            return k;
     const int ids[4] = { a, b, c, d };
     double w[4];
     for (int e = 0; e < 2; e++) {
@@ -196,13 +204,21 @@ static int find_splits(struct region *r, const struct vec *edges, struct vec *sp
             const struct edge e = AT(*edges, struct edge, i), f = AT(*edges, struct edge, j);
             struct tess_vertex *v = *r->verts;
             /* bounding boxes */
-            if (fmax(v[e.a].s, v[e.b].s) < fmin(v[f.a].s, v[f.b].s) ||
-                fmax(v[f.a].s, v[f.b].s) < fmin(v[e.a].s, v[e.b].s) ||
-                fmax(v[e.a].t, v[e.b].t) < fmin(v[f.a].t, v[f.b].t) ||
-                fmax(v[f.a].t, v[f.b].t) < fmin(v[e.a].t, v[e.b].t))
+            const double eps = r->eps;
+            if (fmax(v[e.a].s, v[e.b].s) + eps < fmin(v[f.a].s, v[f.b].s) ||
+                fmax(v[f.a].s, v[f.b].s) + eps < fmin(v[e.a].s, v[e.b].s) ||
+                fmax(v[e.a].t, v[e.b].t) + eps < fmin(v[f.a].t, v[f.b].t) ||
+                fmax(v[f.a].t, v[f.b].t) + eps < fmin(v[e.a].t, v[e.b].t))
                 continue;
-            const double o1 = orient(&v[e.a], &v[e.b], &v[f.a]), o2 = orient(&v[e.a], &v[e.b], &v[f.b]);
-            const double o3 = orient(&v[f.a], &v[f.b], &v[e.a]), o4 = orient(&v[f.a], &v[f.b], &v[e.b]);
+            const double le = hypot(v[e.b].s - v[e.a].s, v[e.b].t - v[e.a].t);
+            const double lf = hypot(v[f.b].s - v[f.a].s, v[f.b].t - v[f.a].t);
+            /* orientations closer than eps to zero count as zero (the point is on the line) */
+            double o1 = orient(&v[e.a], &v[e.b], &v[f.a]), o2 = orient(&v[e.a], &v[e.b], &v[f.b]);
+            double o3 = orient(&v[f.a], &v[f.b], &v[e.a]), o4 = orient(&v[f.a], &v[f.b], &v[e.b]);
+            if (fabs(o1) <= eps * le) o1 = 0;
+            if (fabs(o2) <= eps * le) o2 = 0;
+            if (fabs(o3) <= eps * lf) o3 = 0;
+            if (fabs(o4) <= eps * lf) o4 = 0;
             /* a vertex lying inside the other edge splits it */
             const int pts[4] = { f.a, f.b, e.a, e.b };
             const double os[4] = { o1, o2, o3, o4 };
@@ -210,10 +226,11 @@ static int find_splits(struct region *r, const struct vec *edges, struct vec *sp
             for (int k = 0; k < 4; k++) {
                 const int p = pts[k];
                 const struct edge g = k < 2 ? e : f;
+                const double lg = k < 2 ? le : lf;
                 if (os[k] != 0 || p == g.a || p == g.b)
                     continue;
                 const double u = edge_param(&v[g.a], &v[g.b], &v[p]);
-                if (u > 0 && u < 1) {
+                if (u * lg > eps && (1 - u) * lg > eps) {
                     struct split sp = { k < 2 ? i : j, u, p };
                     if (!vec_push(splits, &sp))
                         return -1;
@@ -694,7 +711,7 @@ bool tess_compute_region(struct tess_vertex **verts, int *nverts, int *cap, cons
                          struct tess_result *out)
 {
     memset(out, 0, sizeof(*out));
-    struct region r = { verts, nverts, cap, combine, combine_ctx };
+    struct region r = { verts, nverts, cap, combine, combine_ctx, 0, 0 };
     const int n_in = *nverts;
     bool ok = false;
     struct vec edges = VEC(struct edge), splits = VEC(struct split);
@@ -719,8 +736,17 @@ bool tess_compute_region(struct tess_vertex **verts, int *nverts, int *cap, cons
         }
     }
     canonical_edges(&edges);
+    {
+        double lo_s = INFINITY, hi_s = -INFINITY, lo_t = INFINITY, hi_t = -INFINITY;
+        for (int i = 0; i < n_in; i++) {
+            lo_s = fmin(lo_s, (*verts)[i].s); hi_s = fmax(hi_s, (*verts)[i].s);
+            lo_t = fmin(lo_t, (*verts)[i].t); hi_t = fmax(hi_t, (*verts)[i].t);
+        }
+        r.eps = n_in ? 1e-10 * fmax(hi_s - lo_s, hi_t - lo_t) : 0;
+    }
     for (int pass = 0; pass < 8; pass++) {
         const int first_new = *nverts;
+        r.pass_first = first_new;
         const int found = find_splits(&r, &edges, &splits);
         if (found < 0)
             goto done;
