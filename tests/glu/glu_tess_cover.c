@@ -99,19 +99,35 @@ struct polygon {
 
 static void print_coverage(int boundary)
 {
+    static unsigned char count[GRID][GRID];
+    memset(count, 0, sizeof count);
+    if (boundary) {
+        for (int j = 0; j < GRID; j++)
+            for (int i = 0; i < GRID; i++)
+                count[j][i] = (unsigned char)loops_cover(sample_x(i), sample_y(j));
+    } else {
+        for (int t = 0; t < tri_n; t++) {
+            const double *a = tris[t][0], *b = tris[t][1], *c = tris[t][2];
+            double lo[2], hi[2];
+            for (int k = 0; k < 2; k++) {
+                lo[k] = a[k] < b[k] ? a[k] : b[k]; lo[k] = c[k] < lo[k] ? c[k] : lo[k];
+                hi[k] = a[k] > b[k] ? a[k] : b[k]; hi[k] = c[k] > hi[k] ? c[k] : hi[k];
+            }
+            for (int j = 0; j < GRID; j++) {
+                const double y = sample_y(j);
+                if (y < lo[1] || y > hi[1]) continue;
+                for (int i = 0; i < GRID; i++) {
+                    const double x = sample_x(i);
+                    if (x < lo[0] || x > hi[0]) continue;
+                    if (tri_covers(a, b, c, x, y) && count[j][i] < 9) count[j][i]++;
+                }
+            }
+        }
+    }
     char row[GRID + 1];
     for (int j = 0; j < GRID; j++) {
-        const double y = sample_y(j);
-        for (int i = 0; i < GRID; i++) {
-            const double x = sample_x(i);
-            int n = 0;
-            if (boundary)
-                n = loops_cover(x, y);
-            else
-                for (int t = 0; t < tri_n; t++)
-                    n += tri_covers(tris[t][0], tris[t][1], tris[t][2], x, y);
-            row[i] = (char)('0' + (n > 9 ? 9 : n));
-        }
+        for (int i = 0; i < GRID; i++)
+            row[i] = (char)('0' + count[j][i]);
         row[GRID] = 0;
         printf("%s\n", row);
     }
@@ -302,13 +318,14 @@ int main(void)
             }
             add_contour(p, pts, n);
         }
-    /* random polygons: 1-3 contours of 3-14 vertices */
-    while (np < 120) {
+    /* random polygons: 1-3 contours of 3-14 vertices, then 1-5 contours of 3-42 */
+    while (np < 150) {
         struct polygon *p = &polys[np++];
-        const int nc = 1 + (int)rnd(0, 3);
+        const int big = np > 120;
+        const int nc = 1 + (int)rnd(0, big ? 5 : 3);
         for (int c = 0; c < nc; c++) {
             double pts[64][2];
-            const int n = 3 + (int)rnd(0, 12);
+            const int n = 3 + (int)rnd(0, big ? 40 : 12);
             for (int i = 0; i < n; i++) {
                 pts[i][0] = rnd(2, 62);
                 pts[i][1] = rnd(2, 62);
