@@ -24,3 +24,12 @@ add_test(NAME glu_misc_vs_mesa
 glu_log_pair(glu_tess_cover)
 add_test(NAME glu_tess_coverage_vs_mesa
   COMMAND glu_compare_logs $<TARGET_FILE:glu_tess_cover_mesa> $<TARGET_FILE:glu_tess_cover_mygl>)
+
+# NURBS: property defaults and validation, error codes (compared with Mesa's GLU); evaluation and
+# trimming (mygl only: the tessellation is our own, docs/glu.md).
+glu_log_pair(glu_nurbs_errors_log)
+add_test(NAME glu_nurbs_errors_vs_mesa
+  COMMAND glu_compare_logs $<TARGET_FILE:glu_nurbs_errors_log_mesa> $<TARGET_FILE:glu_nurbs_errors_log_mygl>)
+add_executable(glu_nurbs_eval glu_nurbs_eval.c)
+target_link_libraries(glu_nurbs_eval PRIVATE mygl m)
+add_test(NAME glu_nurbs_eval COMMAND glu_nurbs_eval)

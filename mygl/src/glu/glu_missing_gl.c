@@ -23,3 +23,12 @@ __attribute__((weak)) GLAPI void GLAPIENTRY glTexCoord2f(GLfloat s, GLfloat t)
     ctx->current.texcoord[0][2] = 0.0f;
     ctx->current.texcoord[0][3] = 1.0f;
 }
+
+__attribute__((weak)) GLAPI void GLAPIENTRY glTexCoord4f(GLfloat s, GLfloat t, GLfloat r, GLfloat q)
+{
+    GET_CONTEXT(ctx);
+    ctx->current.texcoord[0][0] = s;
+    ctx->current.texcoord[0][1] = t;
+    ctx->current.texcoord[0][2] = r;
+    ctx->current.texcoord[0][3] = q;
+}
