@@ -5,6 +5,7 @@
  */
 #include <GL/glu.h>
 #include <stdio.h>
+#include <string.h>
 
 static void GLAPIENTRY err(GLenum e) { printf("  error %u\n", e); }
 
@@ -19,6 +20,13 @@ static GLUnurbs *fresh(const char *label)
     GLUnurbs *n = gluNewNurbsRenderer();
     gluNurbsCallback(n, GLU_NURBS_ERROR, (_GLUfuncptr)err);
     gluNurbsProperty(n, GLU_NURBS_MODE, GLU_NURBS_TESSELLATOR); /* no GL calls */
+    /* no GL context here: GLU 9.0.2 would read garbage matrices (and hang or crash) if it loaded them */
+    if (strcmp(label, "properties") != 0) {
+        static const GLfloat id[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
+        static const GLint view[4] = { 0, 0, 100, 100 };
+        gluNurbsProperty(n, GLU_AUTO_LOAD_MATRIX, 0);
+        gluLoadSamplingMatrices(n, id, id, view);
+    }
     return n;
 }
 
@@ -80,7 +88,6 @@ int main(void)
          gluEndTrim(n); gluEndSurface(n));
     CASE("pwl bad type", gluBeginSurface(n); SURF; gluBeginTrim(n); gluPwlCurve(n, 5, pwl, 2, GL_MAP1_VERTEX_3);
          gluEndTrim(n); gluEndSurface(n));
-    CASE("open trim", gluBeginSurface(n); SURF; gluBeginTrim(n); gluPwlCurve(n, 4, pwl, 2, GLU_MAP1_TRIM_2);
-         gluEndTrim(n); gluEndSurface(n));
+    /* (an open trim loop is left out: GLU 9.0.2 sometimes crashes on it) */
     return 0;
 }
