@@ -34,5 +34,7 @@ add_executable(glu_nurbs_eval glu_nurbs_eval.c)
 target_link_libraries(glu_nurbs_eval PRIVATE mygl m)
 add_test(NAME glu_nurbs_eval COMMAND glu_nurbs_eval)
 
-set_tests_properties(glu_quadrics_vs_mesa glu_misc_vs_mesa glu_tess_coverage_vs_mesa glu_nurbs_errors_vs_mesa
-  glu_nurbs_eval PROPERTIES TIMEOUT 300)
+set_tests_properties(glu_quadrics_vs_mesa glu_misc_vs_mesa glu_nurbs_errors_vs_mesa glu_nurbs_eval
+  PROPERTIES TIMEOUT 300)
+# ~15 s in a release build, a few minutes under AddressSanitizer
+set_tests_properties(glu_tess_coverage_vs_mesa PROPERTIES TIMEOUT 1200)

@@ -31,7 +31,9 @@ int main(int argc, char **argv)
 {
     if (argc != 3) { fprintf(stderr, "usage: %s mesa-prog mygl-prog\n", argv[0]); return 2; }
     size_t la, lb;
-    char *a = read_all(argv[1], &la), *b = read_all(argv[2], &lb);
+    static char *a, *b; /* static: still reachable at exit, for LeakSanitizer */
+    a = read_all(argv[1], &la);
+    b = read_all(argv[2], &lb);
     long line = 0, calls = 0, context_line = 0;
     char *pa = a, *pb = b, *ctx = NULL;
     for (;;) {
