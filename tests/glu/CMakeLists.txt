@@ -38,3 +38,6 @@ set_tests_properties(glu_quadrics_vs_mesa glu_misc_vs_mesa glu_nurbs_errors_vs_m
   PROPERTIES TIMEOUT 300)
 # ~15 s in a release build, a few minutes under AddressSanitizer
 set_tests_properties(glu_tess_coverage_vs_mesa PROPERTIES TIMEOUT 1200)
+add_executable(glu_tess_winding glu_tess_winding.c)
+target_link_libraries(glu_tess_winding PRIVATE mygl m)
+add_test(NAME glu_tess_winding COMMAND glu_tess_winding)
