@@ -12,11 +12,17 @@
 #include <stdint.h>
 
 #include "config.h"
+#include "context/pixel_store.h"
 #include "state/matrix.h"
 #include "framebuffer/framebuffer.h"
 #include "vertex/vertex.h"
 #include "vertex/draw.h"
+#include "vertex/arrays.h"
+#include "feedback/feedback.h"
+#include "dlist/dlist.h"
 #include "rasterize/span.h"
+#include "state/lines_points.h"
+#include "fragment/fragops_state.h"
 
 /* One matrix stack (modelview, projection, or one texture unit's). */
 struct matrix_stack {
@@ -67,18 +73,6 @@ struct clear_state {
     GLdouble depth;
 };
 
-/* glPixelStore state. */
-struct pixel_store {
-    GLint alignment;
-    GLint row_length;
-    GLint skip_pixels;
-    GLint skip_rows;
-    GLint image_height;
-    GLint skip_images;
-    GLboolean swap_bytes;
-    GLboolean lsb_first;
-};
-
 /* What the OSMesa API bound the context to. */
 struct osmesa_binding {
     GLenum format;                 /* OSMESA_RGBA, ... as created */
@@ -106,15 +100,22 @@ struct gl_context {
     struct pixel_store pack, unpack;
     struct current_attribs current;   /* glColor, glNormal, glTexCoord... */
     struct immediate immediate;       /* glBegin/glEnd vertices waiting to be drawn */
+    struct client_arrays arrays;      /* vertex arrays (client state) */
+    struct client_attrib_stack client_attrib;
+    struct feedback_state feedback;   /* glRenderMode, feedback and selection */
+    struct dlist_state dlist;         /* display lists */
     struct draw_state draw;           /* derived per draw */
+    struct lines_points_state lines_points; /* points, lines, polygon modes (state/lines_points.h) */
     struct span *span;                /* scratch: the fragments being shaded */
+    struct fragops_state ops;         /* per-fragment operations and the pixel path */
 };
 
 /* The thread's current context (NULL if none). */
 struct gl_context *context_current(void);
 void context_set_current(struct gl_context *ctx);
 
-struct gl_context *context_create(void);
+/* A new context with OSMesa's defaults; display lists are shared with `share` if given. */
+struct gl_context *context_create(struct gl_context *share);
 void context_destroy(struct gl_context *ctx);
 
 /* Record an error; only the first one is kept until glGetError reads it. */

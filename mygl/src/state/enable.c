@@ -8,6 +8,21 @@ static bool *capability(struct gl_context *ctx, GLenum cap)
     case GL_DEPTH_TEST: return &ctx->fragment.depth_test;
     case GL_CULL_FACE:  return &ctx->polygon.cull_enabled;
     case GL_DITHER:     return &ctx->fragment.dither;
+    /* Points, lines and polygon rasterisation (state/lines_points.h) */
+    case GL_LINE_SMOOTH:    return &ctx->lines_points.line_smooth;
+    case GL_LINE_STIPPLE:   return &ctx->lines_points.line_stipple;
+    case GL_POINT_SMOOTH:   return &ctx->lines_points.point_smooth;
+    case GL_POINT_SPRITE:   return &ctx->lines_points.point_sprite;
+    case GL_POLYGON_SMOOTH: return &ctx->lines_points.polygon_smooth;
+    default:            break;
+    }
+    /* per-fragment operations, clip planes, polygon offset and stipple, pixel maps */
+    {
+        bool *f = fragops_capability(ctx, cap);
+        if (f)
+            return f;
+    }
+    switch (cap) {
     default:            return NULL;
     }
 }
@@ -42,7 +57,7 @@ GLAPI GLboolean GLAPIENTRY glIsEnabled(GLenum cap)
     if (!context_outside_begin_end(ctx))
         return GL_FALSE;
     bool *flag = capability(ctx, cap);
-    if (!flag) {
+    if (!flag && !arrays_capability(ctx, cap, &flag)) {   /* client arrays answer glIsEnabled too */
         gl_error(ctx, GL_INVALID_ENUM);
         return GL_FALSE;
     }

@@ -9,7 +9,9 @@
 #include <math.h>
 #include <string.h>
 
-enum value_kind { KIND_INT, KIND_FLOAT, KIND_COLOR, KIND_DOUBLE };
+/* KIND_SCALED: converted to integers like a colour, (GLint)(2147483647.0 * x), which Mesa also
+ * applies to matrices (an identity reads back 0x7fffffff). */
+enum value_kind { KIND_INT, KIND_FLOAT, KIND_SCALED, KIND_DOUBLE };
 
 struct state_values {
     enum value_kind kind;
@@ -38,6 +40,25 @@ static void put_floats(struct state_values *s, enum value_kind kind, int n, cons
         s->v[i] = v[i];
 }
 
+/* GL_CLAMP_FRAGMENT_COLOR: TRUE, or FIXED_ONLY with a fixed-point colour buffer (all of mygl's so far). */
+static bool fragment_colors_clamped(const struct gl_context *ctx)
+{
+    return ctx->fragment.clamp_fragment_color != GL_FALSE;
+}
+
+static const struct gl_matrix *stack_top_const(const struct matrix_stack *st)
+{
+    return &st->stack[st->depth];
+}
+
+static void put_matrix(struct state_values *s, const GLfloat *m, bool transpose)
+{
+    s->kind = KIND_SCALED;
+    s->count = 16;
+    for (int i = 0; i < 16; i++)
+        s->v[i] = transpose ? m[(i % 4) * 4 + i / 4] : m[i];
+}
+
 static const struct matrix_stack *texture_stack(const struct gl_context *ctx)
 {
     return &ctx->transform.texture[ctx->transform.active_texture];
@@ -51,9 +72,12 @@ static bool fetch_state(const struct gl_context *ctx, GLenum pname, struct state
     switch (pname) {
     /* Transform */
     case GL_MATRIX_MODE:                 put_int(s, (GLint)t->matrix_mode); return true;
-    case GL_MODELVIEW_MATRIX:            put_floats(s, KIND_FLOAT, 16, t->modelview.stack[t->modelview.depth].m); return true;
-    case GL_PROJECTION_MATRIX:           put_floats(s, KIND_FLOAT, 16, t->projection.stack[t->projection.depth].m); return true;
-    case GL_TEXTURE_MATRIX:              put_floats(s, KIND_FLOAT, 16, texture_stack(ctx)->stack[texture_stack(ctx)->depth].m); return true;
+    case GL_MODELVIEW_MATRIX:            put_matrix(s, stack_top_const(&t->modelview)->m, false); return true;
+    case GL_PROJECTION_MATRIX:           put_matrix(s, stack_top_const(&t->projection)->m, false); return true;
+    case GL_TEXTURE_MATRIX:              put_matrix(s, stack_top_const(texture_stack(ctx))->m, false); return true;
+    case GL_TRANSPOSE_MODELVIEW_MATRIX:  put_matrix(s, stack_top_const(&t->modelview)->m, true); return true;
+    case GL_TRANSPOSE_PROJECTION_MATRIX: put_matrix(s, stack_top_const(&t->projection)->m, true); return true;
+    case GL_TRANSPOSE_TEXTURE_MATRIX:    put_matrix(s, stack_top_const(texture_stack(ctx))->m, true); return true;
     case GL_MODELVIEW_STACK_DEPTH:       put_int(s, t->modelview.depth + 1); return true;
     case GL_PROJECTION_STACK_DEPTH:      put_int(s, t->projection.depth + 1); return true;
     case GL_TEXTURE_STACK_DEPTH:         put_int(s, texture_stack(ctx)->depth + 1); return true;
@@ -62,7 +86,8 @@ static bool fetch_state(const struct gl_context *ctx, GLenum pname, struct state
     case GL_MAX_TEXTURE_STACK_DEPTH:     put_int(s, MYGL_MAX_TEXTURE_STACK_DEPTH); return true;
     case GL_VIEWPORT:                    put_ints(s, 4, t->viewport); return true;
     case GL_DEPTH_RANGE:
-        s->kind = KIND_DOUBLE;
+        /* Depth values read back as integers are scaled like colours (Mesa: FLOAT_TO_INT). */
+        s->kind = KIND_SCALED;
         s->count = 2;
         s->v[0] = t->depth_range[0];
         s->v[1] = t->depth_range[1];
@@ -81,15 +106,62 @@ static bool fetch_state(const struct gl_context *ctx, GLenum pname, struct state
     case GL_CLAMP_VERTEX_COLOR:  put_int(s, (GLint)ctx->fragment.clamp_vertex_color); return true;
     case GL_CLAMP_FRAGMENT_COLOR: put_int(s, (GLint)ctx->fragment.clamp_fragment_color); return true;
     case GL_CLAMP_READ_COLOR:    put_int(s, (GLint)ctx->fragment.clamp_read_color); return true;
-    case GL_COLOR_CLEAR_VALUE:   put_floats(s, KIND_COLOR, 4, ctx->clear.color); return true;
+    case GL_COLOR_CLEAR_VALUE: {
+        /* Stored unclamped; read back clamped while fragment colours are clamped (Mesa's get.c). */
+        GLfloat c[4];
+        for (int i = 0; i < 4; i++) {
+            c[i] = ctx->clear.color[i];
+            if (fragment_colors_clamped(ctx))
+                c[i] = c[i] > 0.0f ? (c[i] < 1.0f ? c[i] : 1.0f) : 0.0f;
+        }
+        put_floats(s, KIND_SCALED, 4, c);
+        return true;
+    }
     case GL_DEPTH_CLEAR_VALUE:
-        s->kind = KIND_DOUBLE;
+        s->kind = KIND_SCALED;
         s->count = 1;
         s->v[0] = ctx->clear.depth;
         return true;
 
+    /* Points, lines and polygon modes (state/lines_points.h); ranges as Mesa 22.3 llvmpipe reports */
+    case GL_LINE_WIDTH:                  put_floats(s, KIND_FLOAT, 1, &ctx->lines_points.line_width); return true;
+    case GL_LINE_WIDTH_RANGE:            /* = GL_SMOOTH_LINE_WIDTH_RANGE */
+    case GL_ALIASED_LINE_WIDTH_RANGE:
+    case GL_POINT_SIZE_RANGE:            /* = GL_SMOOTH_POINT_SIZE_RANGE */
+    case GL_ALIASED_POINT_SIZE_RANGE: {
+        const GLfloat range[2] = { 1.0f, 255.0f };
+        put_floats(s, KIND_FLOAT, 2, range);
+        return true;
+    }
+    case GL_LINE_WIDTH_GRANULARITY:      /* = GL_SMOOTH_LINE_WIDTH_GRANULARITY */
+    case GL_POINT_SIZE_GRANULARITY: {    /* = GL_SMOOTH_POINT_SIZE_GRANULARITY */
+        const GLfloat g = 0.1f;
+        put_floats(s, KIND_FLOAT, 1, &g);
+        return true;
+    }
+    case GL_LINE_SMOOTH:                 put_int(s, ctx->lines_points.line_smooth); return true;
+    case GL_LINE_STIPPLE:                put_int(s, ctx->lines_points.line_stipple); return true;
+    case GL_LINE_STIPPLE_PATTERN:        put_int(s, ctx->lines_points.stipple_pattern); return true;
+    case GL_LINE_STIPPLE_REPEAT:         put_int(s, ctx->lines_points.stipple_factor); return true;
+    case GL_POINT_SIZE:                  put_floats(s, KIND_FLOAT, 1, &ctx->lines_points.point_size); return true;
+    case GL_POINT_SMOOTH:                put_int(s, ctx->lines_points.point_smooth); return true;
+    case GL_POINT_SPRITE:                put_int(s, ctx->lines_points.point_sprite); return true;
+    case GL_POINT_SIZE_MIN:              put_floats(s, KIND_FLOAT, 1, &ctx->lines_points.point_size_min); return true;
+    case GL_POINT_SIZE_MAX:              put_floats(s, KIND_FLOAT, 1, &ctx->lines_points.point_size_max); return true;
+    case GL_POINT_FADE_THRESHOLD_SIZE:   put_floats(s, KIND_FLOAT, 1, &ctx->lines_points.point_fade_threshold); return true;
+    case GL_POINT_DISTANCE_ATTENUATION:  put_floats(s, KIND_FLOAT, 3, ctx->lines_points.point_attenuation); return true;
+    case GL_POINT_SPRITE_COORD_ORIGIN:   put_int(s, (GLint)ctx->lines_points.point_sprite_origin); return true;
+    case GL_POLYGON_MODE: {
+        const GLint modes[2] = { (GLint)ctx->lines_points.polygon_mode[0], (GLint)ctx->lines_points.polygon_mode[1] };
+        put_ints(s, 2, modes);
+        return true;
+    }
+    case GL_POLYGON_SMOOTH:              put_int(s, ctx->lines_points.polygon_smooth); return true;
+    /* Mesa keeps the edge flag as a float attribute and reports it as (value == 1.0). */
+    case GL_EDGE_FLAG:                   put_int(s, ctx->current.edge_flag == 1); return true;
+
     /* Current attributes */
-    case GL_CURRENT_COLOR:          put_floats(s, KIND_COLOR, 4, ctx->current.color); return true;
+    case GL_CURRENT_COLOR:          put_floats(s, KIND_SCALED, 4, ctx->current.color); return true;
     case GL_CURRENT_NORMAL:         put_floats(s, KIND_FLOAT, 3, ctx->current.normal); return true;
     case GL_CURRENT_TEXTURE_COORDS: put_floats(s, KIND_FLOAT, 4, ctx->current.texcoord[ctx->transform.active_texture]); return true;
 
@@ -123,6 +195,20 @@ static bool fetch_state(const struct gl_context *ctx, GLenum pname, struct state
     case GL_MAX_ATTRIB_STACK_DEPTH:  put_int(s, MYGL_MAX_ATTRIB_STACK_DEPTH); return true;
     case GL_MAX_CLIENT_ATTRIB_STACK_DEPTH: put_int(s, MYGL_MAX_CLIENT_ATTRIB_STACK_DEPTH); return true;
     case GL_MAX_NAME_STACK_DEPTH:    put_int(s, MYGL_MAX_NAME_STACK_DEPTH); return true;
+    case GL_CLIENT_ATTRIB_STACK_DEPTH: put_int(s, ctx->client_attrib.depth); return true;
+
+    /* Display lists */
+    case GL_LIST_INDEX:      put_int(s, ctx->dlist.compiling ? (GLint)ctx->dlist.name : 0); return true;
+    case GL_LIST_MODE:       put_int(s, ctx->dlist.compiling ? (GLint)ctx->dlist.mode : 0); return true;
+    case GL_LIST_BASE:       put_int(s, (GLint)ctx->dlist.base); return true;
+    case GL_MAX_LIST_NESTING: put_int(s, MYGL_MAX_LIST_NESTING); return true;
+
+    /* Feedback and selection */
+    case GL_RENDER_MODE:            put_int(s, (GLint)ctx->feedback.render_mode); return true;
+    case GL_FEEDBACK_BUFFER_SIZE:   put_int(s, ctx->feedback.size); return true;
+    case GL_FEEDBACK_BUFFER_TYPE:   put_int(s, (GLint)ctx->feedback.type); return true;
+    case GL_SELECTION_BUFFER_SIZE:  put_int(s, ctx->feedback.select_size); return true;
+    case GL_NAME_STACK_DEPTH:       put_int(s, (GLint)ctx->feedback.name_depth); return true;
 
     /* Pixel store */
     case GL_PACK_ALIGNMENT:     put_int(s, ctx->pack.alignment); return true;
@@ -141,9 +227,94 @@ static bool fetch_state(const struct gl_context *ctx, GLenum pname, struct state
     case GL_UNPACK_LSB_FIRST:   put_int(s, ctx->unpack.lsb_first); return true;
     case GL_UNPACK_IMAGE_HEIGHT: put_int(s, ctx->unpack.image_height); return true;
     case GL_UNPACK_SKIP_IMAGES: put_int(s, ctx->unpack.skip_images); return true;
-    default:
-        return false;
+    /* Per-fragment operations, clip planes, polygon offset/stipple, raster position, pixel transfer
+     * (fragment-operations area; state in fragment/fragops_state.h) */
+    case GL_SCISSOR_TEST:        put_int(s, ctx->ops.scissor_test); return true;
+    case GL_SCISSOR_BOX:         put_ints(s, 4, ctx->ops.scissor); return true;
+    case GL_ALPHA_TEST:          put_int(s, ctx->ops.alpha_test); return true;
+    case GL_ALPHA_TEST_FUNC:     put_int(s, (GLint)ctx->ops.alpha_func); return true;
+    case GL_ALPHA_TEST_REF:      put_floats(s, KIND_SCALED, 1, &ctx->ops.alpha_ref); return true;
+    case GL_STENCIL_TEST:        put_int(s, ctx->ops.stencil_test); return true;
+    case GL_STENCIL_FUNC:        put_int(s, (GLint)ctx->ops.stencil[0].func); return true;
+    case GL_STENCIL_REF:         put_int(s, ctx->ops.stencil[0].ref); return true;
+    case GL_STENCIL_VALUE_MASK:  put_int(s, (GLint)ctx->ops.stencil[0].value_mask); return true;
+    case GL_STENCIL_WRITEMASK:   put_int(s, (GLint)ctx->ops.stencil[0].write_mask); return true;
+    case GL_STENCIL_FAIL:        put_int(s, (GLint)ctx->ops.stencil[0].fail); return true;
+    case GL_STENCIL_PASS_DEPTH_FAIL: put_int(s, (GLint)ctx->ops.stencil[0].zfail); return true;
+    case GL_STENCIL_PASS_DEPTH_PASS: put_int(s, (GLint)ctx->ops.stencil[0].zpass); return true;
+    case GL_STENCIL_BACK_FUNC:   put_int(s, (GLint)ctx->ops.stencil[1].func); return true;
+    case GL_STENCIL_BACK_REF:    put_int(s, ctx->ops.stencil[1].ref); return true;
+    case GL_STENCIL_BACK_VALUE_MASK: put_int(s, (GLint)ctx->ops.stencil[1].value_mask); return true;
+    case GL_STENCIL_BACK_WRITEMASK:  put_int(s, (GLint)ctx->ops.stencil[1].write_mask); return true;
+    case GL_STENCIL_BACK_FAIL:   put_int(s, (GLint)ctx->ops.stencil[1].fail); return true;
+    case GL_STENCIL_BACK_PASS_DEPTH_FAIL: put_int(s, (GLint)ctx->ops.stencil[1].zfail); return true;
+    case GL_STENCIL_BACK_PASS_DEPTH_PASS: put_int(s, (GLint)ctx->ops.stencil[1].zpass); return true;
+    case GL_STENCIL_CLEAR_VALUE: put_int(s, ctx->ops.clear_stencil); return true;
+    case GL_BLEND:               put_int(s, ctx->ops.blend); return true;
+    case GL_BLEND_SRC_RGB:       put_int(s, (GLint)ctx->ops.blend_src_rgb); return true;
+    case GL_BLEND_DST_RGB:       put_int(s, (GLint)ctx->ops.blend_dst_rgb); return true;
+    case GL_BLEND_SRC_ALPHA:     put_int(s, (GLint)ctx->ops.blend_src_a); return true;
+    case GL_BLEND_DST_ALPHA:     put_int(s, (GLint)ctx->ops.blend_dst_a); return true;
+    case GL_BLEND_EQUATION:      put_int(s, (GLint)ctx->ops.blend_eq_rgb); return true;
+    case GL_BLEND_EQUATION_ALPHA: put_int(s, (GLint)ctx->ops.blend_eq_a); return true;
+    case GL_BLEND_COLOR:         put_floats(s, KIND_SCALED, 4, ctx->ops.blend_color); return true;
+    case GL_COLOR_LOGIC_OP:      put_int(s, ctx->ops.color_logic_op); return true;
+    case GL_INDEX_LOGIC_OP:      put_int(s, ctx->ops.index_logic_op); return true;
+    case GL_LOGIC_OP_MODE:       put_int(s, (GLint)ctx->ops.logic_op); return true;
+    case GL_COLOR_WRITEMASK: {
+        const GLint m[4] = { ctx->ops.color_mask[0], ctx->ops.color_mask[1], ctx->ops.color_mask[2], ctx->ops.color_mask[3] };
+        put_ints(s, 4, m);
+        return true;
     }
+    case GL_INDEX_WRITEMASK:     put_int(s, (GLint)ctx->ops.index_mask); return true;
+    case GL_POLYGON_OFFSET_FILL: put_int(s, ctx->ops.offset_fill); return true;
+    case GL_POLYGON_OFFSET_LINE: put_int(s, ctx->ops.offset_line); return true;
+    case GL_POLYGON_OFFSET_POINT: put_int(s, ctx->ops.offset_point); return true;
+    case GL_POLYGON_OFFSET_FACTOR: put_floats(s, KIND_FLOAT, 1, &ctx->ops.offset_factor); return true;
+    case GL_POLYGON_OFFSET_UNITS: put_floats(s, KIND_FLOAT, 1, &ctx->ops.offset_units); return true;
+    case GL_POLYGON_STIPPLE:     put_int(s, ctx->ops.poly_stipple); return true;
+    case GL_CLIP_PLANE0: case GL_CLIP_PLANE1: case GL_CLIP_PLANE2: case GL_CLIP_PLANE3:
+    case GL_CLIP_PLANE4: case GL_CLIP_PLANE5: case GL_CLIP_PLANE0 + 6: case GL_CLIP_PLANE0 + 7:
+        put_int(s, ctx->ops.clip_on[pname - GL_CLIP_PLANE0]); return true;
+    case GL_CURRENT_RASTER_POSITION: put_floats(s, KIND_FLOAT, 4, ctx->ops.raster.win); return true;
+    case GL_CURRENT_RASTER_POSITION_VALID: put_int(s, ctx->ops.raster.valid); return true;
+    case GL_CURRENT_RASTER_COLOR: put_floats(s, KIND_SCALED, 4, ctx->ops.raster.color); return true;
+    case GL_CURRENT_RASTER_DISTANCE: put_floats(s, KIND_FLOAT, 1, &ctx->ops.raster.distance); return true;
+    case GL_CURRENT_RASTER_TEXTURE_COORDS:
+        put_floats(s, KIND_FLOAT, 4, ctx->ops.raster.texcoord[ctx->transform.active_texture]); return true;
+    case GL_ZOOM_X:              put_floats(s, KIND_FLOAT, 1, &ctx->ops.zoom_x); return true;
+    case GL_ZOOM_Y:              put_floats(s, KIND_FLOAT, 1, &ctx->ops.zoom_y); return true;
+    case GL_MAP_COLOR:           put_int(s, ctx->ops.map_color); return true;
+    case GL_MAP_STENCIL:         put_int(s, ctx->ops.map_stencil); return true;
+    case GL_INDEX_SHIFT:         put_int(s, ctx->ops.index_shift); return true;
+    case GL_INDEX_OFFSET:        put_int(s, ctx->ops.index_offset); return true;
+    case GL_RED_SCALE:           put_floats(s, KIND_FLOAT, 1, &ctx->ops.scale[0]); return true;
+    case GL_GREEN_SCALE:         put_floats(s, KIND_FLOAT, 1, &ctx->ops.scale[1]); return true;
+    case GL_BLUE_SCALE:          put_floats(s, KIND_FLOAT, 1, &ctx->ops.scale[2]); return true;
+    case GL_ALPHA_SCALE:         put_floats(s, KIND_FLOAT, 1, &ctx->ops.scale[3]); return true;
+    case GL_RED_BIAS:            put_floats(s, KIND_FLOAT, 1, &ctx->ops.bias[0]); return true;
+    case GL_GREEN_BIAS:          put_floats(s, KIND_FLOAT, 1, &ctx->ops.bias[1]); return true;
+    case GL_BLUE_BIAS:           put_floats(s, KIND_FLOAT, 1, &ctx->ops.bias[2]); return true;
+    case GL_ALPHA_BIAS:          put_floats(s, KIND_FLOAT, 1, &ctx->ops.bias[3]); return true;
+    case GL_DEPTH_SCALE:         put_floats(s, KIND_FLOAT, 1, &ctx->ops.depth_scale); return true;
+    case GL_DEPTH_BIAS:          put_floats(s, KIND_FLOAT, 1, &ctx->ops.depth_bias); return true;
+    case GL_PIXEL_MAP_I_TO_I_SIZE: case GL_PIXEL_MAP_S_TO_S_SIZE: case GL_PIXEL_MAP_I_TO_R_SIZE:
+    case GL_PIXEL_MAP_I_TO_G_SIZE: case GL_PIXEL_MAP_I_TO_B_SIZE: case GL_PIXEL_MAP_I_TO_A_SIZE:
+    case GL_PIXEL_MAP_R_TO_R_SIZE: case GL_PIXEL_MAP_G_TO_G_SIZE: case GL_PIXEL_MAP_B_TO_B_SIZE:
+    case GL_PIXEL_MAP_A_TO_A_SIZE:
+        put_int(s, ctx->ops.maps[pname - GL_PIXEL_MAP_I_TO_I_SIZE].size); return true;
+    case GL_MAX_PIXEL_MAP_TABLE: put_int(s, PIXELMAP_MAX); return true;
+    case GL_ACCUM_CLEAR_VALUE:   put_floats(s, KIND_SCALED, 4, ctx->ops.clear_accum); return true;
+    default:
+        break;
+    }
+    /* Vertex-array client state. */
+    GLint array_value;
+    if (arrays_get(ctx, pname, &array_value)) {
+        put_int(s, array_value);
+        return true;
+    }
+    return false;
 }
 
 /* Shared prologue: NULL destination and Begin/End checks, then the lookup. */
@@ -164,11 +335,14 @@ static GLint to_int(enum value_kind kind, double v)
     switch (kind) {
     case KIND_INT:
         return (GLint)v;
-    case KIND_COLOR:
-        /* Mesa's FLOAT_TO_INT: (GLint)(2147483647.0 * x), x clamped to [-1, 1]. */
-        if (v > 1.0) v = 1.0;
-        if (v < -1.0) v = -1.0;
-        return (GLint)(2147483647.0 * v);
+    case KIND_SCALED: {
+        /* Mesa's FLOAT_TO_INT: (GLint)(2147483647.0 * x), unclamped; out of range the x86
+         * conversion yields INT_MIN, reproduced here without undefined behaviour. */
+        const double t = 2147483647.0 * (double)(float)v;
+        if (!(t > -2147483649.0 && t < 2147483648.0))
+            return (GLint)-2147483647 - 1;
+        return (GLint)t;
+    }
     default:
         if (!(v == v)) return 0;
         if (v >= 2147483647.0) return 2147483647;

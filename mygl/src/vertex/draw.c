@@ -8,6 +8,7 @@
 #include "clip/clip.h"
 #include "context/context.h"
 #include "rasterize/triangle.h"
+#include "vertex/draw_pipe.h"
 #include "vertex/vertex_stage.h"
 
 #include <math.h>
@@ -29,7 +30,7 @@ static void emit_triangle(const struct tri_sink *s, const struct vertex *a, cons
         return;
     struct vertex storage[CLIP_MAX_POLYGON];
     const struct vertex *poly[CLIP_MAX_POLYGON];
-    const int n = clip_triangle(s->ctx, a, b, c, or_mask, storage, poly);
+    const int n = clip_triangle(s->ctx, a, b, c, or_mask, storage, poly, NULL);
     /* The clipped polygon goes out as the fan (p[i-1], p[i], p[0]); flat shading keeps the original
      * provoking vertex's colour. */
     for (int i = 2; i < n; i++)
@@ -42,6 +43,16 @@ static bool any_clipped(const struct vertex *v, int count)
         if (v[i].clipmask)
             return true;
     return false;
+}
+
+/* llvmpipe sends a draw through the draw module's pipeline (instead of straight to setup) when a
+ * vertex needs clipping; the order of some decompositions depends on it.  (The state-dependent
+ * reasons, feedback and fragops_needs_pipeline() included, send the whole draw to
+ * vertex/draw_pipe.c instead.) */
+static bool uses_draw_pipeline(const struct gl_context *ctx, const struct vertex *v, int count)
+{
+    (void)ctx;
+    return any_clipped(v, count);
 }
 
 static void draw_triangles_of(const struct tri_sink *s, GLenum mode, const struct vertex *v, int n)
@@ -71,8 +82,10 @@ static void draw_triangles_of(const struct tri_sink *s, GLenum mode, const struc
     case GL_QUADS: {
         /* llvmpipe's diagonal depends on the path (llvmpipe-facts §8 item 4): a smooth draw with no
          * vertex outside the volume goes through the rectangle fallback, (v0,v1,v2) (v0,v2,v3);
-         * flat shading or any clipped vertex in the draw decomposes as (v0,v1,v3) (v1,v2,v3). */
-        const bool decompose = s->ctx->polygon.shade_model == GL_FLAT || any_clipped(v, n - n % 4);
+         * an indexed draw, flat shading or any clipped vertex in the draw decomposes as
+         * (v0,v1,v3) (v1,v2,v3). */
+        const bool decompose = s->ctx->draw.indexed || s->ctx->polygon.shade_model == GL_FLAT ||
+                               uses_draw_pipeline(s->ctx, v, n - n % 4);
         for (int i = 3; i < n; i += 4) {
             const struct vertex *q = &v[i - 3];
             if (decompose) {
@@ -88,7 +101,7 @@ static void draw_triangles_of(const struct tri_sink *s, GLenum mode, const struc
     case GL_QUAD_STRIP: {
         /* Both paths make the same two triangles per quad, but the draw pipeline (taken when a
          * vertex of the draw needs clipping) emits them in the other order. */
-        const bool pipeline = any_clipped(v, n);
+        const bool pipeline = uses_draw_pipeline(s->ctx, v, n);
         for (int i = 3; i < n; i += 2) {
             if (pipeline) {
                 emit_triangle(s, &v[i - 1], &v[i - 3], &v[i]);
@@ -114,7 +127,14 @@ void draw_prims(struct gl_context *ctx, struct vertex *verts, int count,
     vertex_stage_prepare(ctx);
     vertex_stage_run(ctx, verts, count);
     const struct tri_sink sink = { ctx };
-    for (int p = 0; p < prim_count; p++)
-        draw_triangles_of(&sink, prims[p].mode, verts + prims[p].start, prims[p].count);
+    ctx->draw.smooth_kind = SMOOTH_NONE;
+    for (int p = 0; p < prim_count; p++) {
+        /* Points, lines, feedback/selection, and triangles when llvmpipe runs its draw pipeline
+         * (vertex/draw_pipe.c). */
+        if (draw_pipe_takes(ctx, prims[p].mode))
+            draw_pipe_prim(ctx, prims[p].mode, verts + prims[p].start, prims[p].count);
+        else
+            draw_triangles_of(&sink, prims[p].mode, verts + prims[p].start, prims[p].count);
+    }
     ctx->fb_needs_flush = true;
 }
