@@ -74,6 +74,7 @@ struct gl_context *context_create(struct gl_context *share)
     arrays_init(&ctx->arrays);
     feedback_init(&ctx->feedback);
     lines_points_init(&ctx->lines_points);
+    eval_init(&ctx->eval);
     ctx->osmesa.y_up = true;
     return ctx;
 }
@@ -83,6 +84,7 @@ void context_destroy(struct gl_context *ctx)
     if (!ctx)
         return;
     immediate_free(&ctx->immediate);
+    eval_free(&ctx->eval);
     dlist_free(&ctx->dlist);
     framebuffer_free(&ctx->fb);
     free(ctx->osmesa.depth_copy);

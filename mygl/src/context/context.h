@@ -23,6 +23,7 @@
 #include "rasterize/span.h"
 #include "state/lines_points.h"
 #include "fragment/fragops_state.h"
+#include "eval/eval.h"
 
 /* One matrix stack (modelview, projection, or one texture unit's). */
 struct matrix_stack {
@@ -108,6 +109,7 @@ struct gl_context {
     struct lines_points_state lines_points; /* points, lines, polygon modes (state/lines_points.h) */
     struct span *span;                /* scratch: the fragments being shaded */
     struct fragops_state ops;         /* per-fragment operations and the pixel path */
+    struct eval_state eval;           /* evaluators (eval/eval.h) */
 };
 
 /* The thread's current context (NULL if none). */

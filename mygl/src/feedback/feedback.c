@@ -3,8 +3,10 @@
  *
  * Feedback vertices are reported as Mesa's st feedback stage reports them: window x, y flipped back
  * to GL's y-up as (float)height - y, z, and 1/(1/w); the colour is the primary colour varying; the
- * texture coordinate is the unit-0 varying, or the *current* texture coordinate when the vertex stage
- * did not produce one (texturing off) — llvmpipe-texture-facts §7.
+ * texture coordinate is the unit-0 varying, or the vertex's own (untransformed) texture coordinate
+ * when the vertex stage did not produce one (texturing off) — llvmpipe-texture-facts §7; that it is
+ * the per-vertex input rather than the current value was measured with evaluated texture coordinates
+ * (docs/llvmpipe-measured.md, "Evaluators").
  * Selection hit records store z as (GLuint)((GLfloat)0xffffffff * z) (main/feedback.c); the float
  * product of 1.0 is 2^32, whose conversion wraps to 0 on x86-64, as Mesa's does.
  */
@@ -43,7 +45,7 @@ static void feedback_vertex(struct gl_context *ctx, const struct vertex *v)
     if (fs->type == GL_3D_COLOR_TEXTURE || fs->type == GL_4D_COLOR_TEXTURE) {
         const bool has_tex = ctx->draw.vary_mask & VARYMASK_TEX0;
         for (int i = 0; i < 4; i++)
-            token(fs, has_tex ? v->vary[VARY_TEX0 + i] : ctx->current.texcoord[0][i]);
+            token(fs, has_tex ? v->vary[VARY_TEX0 + i] : v->texcoord[0][i]);
     }
 }
 

@@ -22,6 +22,12 @@ static bool *capability(struct gl_context *ctx, GLenum cap)
         if (f)
             return f;
     }
+    /* Evaluators: GL_MAP1_*, GL_MAP2_*, GL_AUTO_NORMAL (eval/eval.h) */
+    {
+        bool *e = eval_capability(ctx, cap);
+        if (e)
+            return e;
+    }
     switch (cap) {
     default:            return NULL;
     }

@@ -305,6 +305,33 @@ static bool fetch_state(const struct gl_context *ctx, GLenum pname, struct state
         put_int(s, ctx->ops.maps[pname - GL_PIXEL_MAP_I_TO_I_SIZE].size); return true;
     case GL_MAX_PIXEL_MAP_TABLE: put_int(s, PIXELMAP_MAX); return true;
     case GL_ACCUM_CLEAR_VALUE:   put_floats(s, KIND_SCALED, 4, ctx->ops.clear_accum); return true;
+    /* Evaluators (eval/eval.h) */
+    case GL_MAX_EVAL_ORDER:      put_int(s, EVAL_MAX_ORDER); return true;
+    case GL_AUTO_NORMAL:         put_int(s, ctx->eval.auto_normal); return true;
+    case GL_MAP1_COLOR_4: case GL_MAP1_INDEX: case GL_MAP1_NORMAL: case GL_MAP1_TEXTURE_COORD_1:
+    case GL_MAP1_TEXTURE_COORD_2: case GL_MAP1_TEXTURE_COORD_3: case GL_MAP1_TEXTURE_COORD_4:
+    case GL_MAP1_VERTEX_3: case GL_MAP1_VERTEX_4:
+        put_int(s, ctx->eval.map1_on[pname - GL_MAP1_COLOR_4]); return true;
+    case GL_MAP2_COLOR_4: case GL_MAP2_INDEX: case GL_MAP2_NORMAL: case GL_MAP2_TEXTURE_COORD_1:
+    case GL_MAP2_TEXTURE_COORD_2: case GL_MAP2_TEXTURE_COORD_3: case GL_MAP2_TEXTURE_COORD_4:
+    case GL_MAP2_VERTEX_3: case GL_MAP2_VERTEX_4:
+        put_int(s, ctx->eval.map2_on[pname - GL_MAP2_COLOR_4]); return true;
+    case GL_MAP1_GRID_DOMAIN: {
+        const GLfloat d[2] = { ctx->eval.grid1_u1, ctx->eval.grid1_u2 };
+        put_floats(s, KIND_FLOAT, 2, d);
+        return true;
+    }
+    case GL_MAP1_GRID_SEGMENTS:  put_int(s, ctx->eval.grid1_un); return true;
+    case GL_MAP2_GRID_DOMAIN: {
+        const GLfloat d[4] = { ctx->eval.grid2_u1, ctx->eval.grid2_u2, ctx->eval.grid2_v1, ctx->eval.grid2_v2 };
+        put_floats(s, KIND_FLOAT, 4, d);
+        return true;
+    }
+    case GL_MAP2_GRID_SEGMENTS: {
+        const GLint n[2] = { ctx->eval.grid2_un, ctx->eval.grid2_vn };
+        put_ints(s, 2, n);
+        return true;
+    }
     default:
         break;
     }

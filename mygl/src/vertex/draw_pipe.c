@@ -158,8 +158,11 @@ static void pipe_point(struct gl_context *ctx, const struct vertex *v)
 
 static void pipe_line(struct gl_context *ctx, const struct vertex *a, const struct vertex *b, unsigned flags)
 {
-    if (flags & RESET_STIPPLE)
-        feedback_new_primitive(ctx);   /* the next feedback line token is GL_LINE_RESET_TOKEN */
+    /* Line primitives never report GL_LINE_RESET_TOKEN in feedback (measured on OSMesa: every segment of
+     * GL_LINES / GL_LINE_STRIP / GL_LINE_LOOP is GL_LINE_TOKEN, stipple on or off; the draw module's
+     * stipple reset does not reach its feedback stage); only unfilled polygons reset it, per polygon.
+     * docs/llvmpipe-measured.md, "Evaluators".  A reset left pending by filled triangles is dropped. */
+    ctx->feedback.line_reset = false;
     const unsigned or_mask = a->clipmask | b->clipmask;
     /* The provoking vertex of a line is its last (flat shading copies its colour). */
     if (or_mask == 0) {

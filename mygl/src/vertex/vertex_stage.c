@@ -50,6 +50,11 @@ void vertex_stage_prepare(struct gl_context *ctx)
     polygon_stipple_validate(ctx);                /* llvmpipe's stipple upload (fragment-ops area) */
     bitmap_cache_flush(ctx);                      /* st's bitmap cache draws before anything else */
     ctx->draw.vary_mask = VARYMASK_COLOR0;
+    /* In GL_FEEDBACK mode Mesa's fixed-function vertex program outputs texture coordinate 0 even with
+     * texturing off (untransformed, llvmpipe-texture-facts §7), so clipping interpolates it (measured
+     * with evaluated texture coordinates: docs/llvmpipe-measured.md, "Evaluators"). */
+    if (ctx->feedback.render_mode == GL_FEEDBACK)
+        ctx->draw.vary_mask |= VARYMASK_TEX0;
     ctx->draw.two_sided = false;
 }
 
@@ -83,6 +88,9 @@ void vertex_stage_run(struct gl_context *ctx, struct vertex *verts, int count)
             v->clipmask |= user_clip_mask(ctx, v->clip);
         for (int k = 0; k < 4; k++)
             v->vary[VARY_COLOR0 + k] = clamp01(v->color[k]);
+        if (ctx->draw.vary_mask & VARYMASK_TEX0)   /* feedback: the untransformed coordinate (see above) */
+            for (int k = 0; k < 4; k++)
+                v->vary[VARY_TEX0 + k] = v->texcoord[0][k];
         if (v->clipmask == 0)
             draw_window_position(vp, v);
     }
