@@ -396,7 +396,7 @@ int main(void)
     print_state("final");
     print_map_queries();
     test_errors();
-    printf("summary %ld evaluator feedback/query values compared bit for bit\n", values_compared);
+    printf("summary %ld evaluator feedback/query values, bit for bit,\n", values_compared);
     printf("cases %d\n", cases);
     OSMesaDestroyContext(ctx);
     return 0;
