@@ -77,6 +77,7 @@ struct gl_context *context_create(struct gl_context *share)
     buffers_init(&ctx->buffers);
     queries_init(&ctx->queries);
     lines_points_init(&ctx->lines_points);
+    eval_init(&ctx->eval);
     ctx->osmesa.y_up = true;
     return ctx;
 }
@@ -86,6 +87,7 @@ void context_destroy(struct gl_context *ctx)
     if (!ctx)
         return;
     immediate_free(&ctx->immediate);
+    eval_free(&ctx->eval);
     dlist_free(&ctx->dlist);
     buffers_free(&ctx->buffers);
     queries_free(&ctx->queries);
