@@ -69,6 +69,9 @@ struct gl_context *context_create(void)
     ctx->current.edge_flag = GL_TRUE;
 
     immediate_init(&ctx->immediate);
+    lighting_init(&ctx->lighting);
+    fog_init(&ctx->fog);
+    hint_init(&ctx->hints);
     arrays_init(&ctx->arrays);
     ctx->osmesa.y_up = true;
     return ctx;
@@ -79,6 +82,7 @@ void context_destroy(struct gl_context *ctx)
     if (!ctx)
         return;
     immediate_free(&ctx->immediate);
+    lighting_free(&ctx->lighting);
     framebuffer_free(&ctx->fb);
     free(ctx->osmesa.depth_copy);
     free(ctx->span);

@@ -19,6 +19,9 @@
 #include "vertex/draw.h"
 #include "vertex/arrays.h"
 #include "rasterize/span.h"
+#include "state/lighting.h"
+#include "state/fog.h"
+#include "state/hint.h"
 
 /* One matrix stack (modelview, projection, or one texture unit's). */
 struct matrix_stack {
@@ -99,6 +102,9 @@ struct gl_context {
     struct client_arrays arrays;      /* vertex arrays (client state) */
     struct client_attrib_stack client_attrib;
     struct draw_state draw;           /* derived per draw */
+    struct lighting_state lighting;   /* lights, materials, normals (state/lighting.h) */
+    struct fog_state fog;             /* glFog (state/fog.h) */
+    struct hint_state hints;          /* glHint (state/hint.h) */
     struct span *span;                /* scratch: the fragments being shaded */
 };
 

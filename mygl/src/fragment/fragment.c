@@ -9,6 +9,7 @@ void fragment_process_span(struct gl_context *ctx, struct span *sp)
 {
     /* 1. texture application      (GL 1.5 §3.8) */
     /* 2. colour sum and fog       (§3.9, §3.10) */
+    fragment_color_sum_fog(ctx, sp);
     /* 3. scissor and alpha tests  (§4.1.2, §4.1.4) */
     /* 4. stencil and depth tests  (§4.1.5, §4.1.6) */
     fragment_depth_stencil(ctx, sp);

@@ -15,6 +15,7 @@ struct gl_context;
 void fragment_process_span(struct gl_context *ctx, struct span *sp);
 
 /* Stages (each ignores fragments whose live flag is 0). */
+void fragment_color_sum_fog(struct gl_context *ctx, struct span *sp);   /* color_sum_fog.c */
 void fragment_depth_stencil(struct gl_context *ctx, struct span *sp);   /* depth_stencil.c */
 void fragment_write_color(struct gl_context *ctx, struct span *sp);     /* color_write.c */
 

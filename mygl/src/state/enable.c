@@ -8,6 +8,15 @@ static bool *capability(struct gl_context *ctx, GLenum cap)
     case GL_DEPTH_TEST: return &ctx->fragment.depth_test;
     case GL_CULL_FACE:  return &ctx->polygon.cull_enabled;
     case GL_DITHER:     return &ctx->fragment.dither;
+    /* Lighting and fog (state/lighting.h, state/fog.h) */
+    case GL_LIGHTING:       return &ctx->lighting.enabled;
+    case GL_LIGHT0: case GL_LIGHT1: case GL_LIGHT2: case GL_LIGHT3:
+    case GL_LIGHT4: case GL_LIGHT5: case GL_LIGHT6: case GL_LIGHT7:
+        return &ctx->lighting.light[cap - GL_LIGHT0].enabled;
+    case GL_COLOR_MATERIAL: return &ctx->lighting.color_material;
+    case GL_NORMALIZE:      return &ctx->lighting.normalize;
+    case GL_RESCALE_NORMAL: return &ctx->lighting.rescale_normal;
+    case GL_FOG:            return &ctx->fog.enabled;
     default:            return NULL;
     }
 }
@@ -24,6 +33,7 @@ static void set_enabled(GLenum cap, bool value)
         return;
     FLUSH_VERTICES(ctx);
     *flag = value;
+    lighting_enable_changed(ctx, cap);
 }
 
 GLAPI void GLAPIENTRY glEnable(GLenum cap)

@@ -108,7 +108,38 @@ static bool fetch_state(const struct gl_context *ctx, GLenum pname, struct state
 
     /* Current attributes */
     case GL_CURRENT_COLOR:          put_floats(s, KIND_SCALED, 4, ctx->current.color); return true;
-    case GL_CURRENT_NORMAL:         put_floats(s, KIND_FLOAT, 3, ctx->current.normal); return true;
+    case GL_CURRENT_NORMAL:         put_floats(s, KIND_SCALED, 3, ctx->current.normal); return true;   /* FLOAT_TO_INT, measured */
+
+    /* Lighting and fog (state/lighting.h, state/fog.h, state/hint.h) */
+    case GL_LIGHTING:                 put_int(s, ctx->lighting.enabled); return true;
+    case GL_LIGHT0: case GL_LIGHT1: case GL_LIGHT2: case GL_LIGHT3:
+    case GL_LIGHT4: case GL_LIGHT5: case GL_LIGHT6: case GL_LIGHT7:
+        put_int(s, ctx->lighting.light[pname - GL_LIGHT0].enabled); return true;
+    case GL_LIGHT_MODEL_AMBIENT:      put_floats(s, KIND_SCALED, 4, ctx->lighting.model_ambient); return true;
+    case GL_LIGHT_MODEL_LOCAL_VIEWER: put_int(s, ctx->lighting.local_viewer); return true;
+    case GL_LIGHT_MODEL_TWO_SIDE:     put_int(s, ctx->lighting.two_side); return true;
+    case GL_LIGHT_MODEL_COLOR_CONTROL: put_int(s, (GLint)ctx->lighting.color_control); return true;
+    case GL_COLOR_MATERIAL:           put_int(s, ctx->lighting.color_material); return true;
+    case GL_COLOR_MATERIAL_FACE:      put_int(s, (GLint)ctx->lighting.cm_face); return true;
+    case GL_COLOR_MATERIAL_PARAMETER: put_int(s, (GLint)ctx->lighting.cm_mode); return true;
+    case GL_NORMALIZE:                put_int(s, ctx->lighting.normalize); return true;
+    case GL_RESCALE_NORMAL:           put_int(s, ctx->lighting.rescale_normal); return true;
+    case GL_FOG:                      put_int(s, ctx->fog.enabled); return true;
+    case GL_FOG_MODE:                 put_int(s, (GLint)ctx->fog.mode); return true;
+    case GL_FOG_DENSITY:              put_floats(s, KIND_FLOAT, 1, &ctx->fog.density); return true;
+    case GL_FOG_START:                put_floats(s, KIND_FLOAT, 1, &ctx->fog.start); return true;
+    case GL_FOG_END:                  put_floats(s, KIND_FLOAT, 1, &ctx->fog.end); return true;
+    case GL_FOG_INDEX:                put_floats(s, KIND_FLOAT, 1, &ctx->fog.index); return true;
+    case GL_FOG_COLOR:                put_floats(s, KIND_SCALED, 4, ctx->fog.color); return true;
+    case GL_FOG_COORD_SRC:            put_int(s, (GLint)ctx->fog.coord_src); return true;
+    case GL_CURRENT_FOG_COORD:        put_floats(s, KIND_FLOAT, 1, &ctx->current.fog_coord); return true;
+    case GL_FOG_HINT:                 put_int(s, (GLint)ctx->hints.fog); return true;
+    case GL_PERSPECTIVE_CORRECTION_HINT: put_int(s, (GLint)ctx->hints.perspective_correction); return true;
+    case GL_POINT_SMOOTH_HINT:        put_int(s, (GLint)ctx->hints.point_smooth); return true;
+    case GL_LINE_SMOOTH_HINT:         put_int(s, (GLint)ctx->hints.line_smooth); return true;
+    case GL_POLYGON_SMOOTH_HINT:      put_int(s, (GLint)ctx->hints.polygon_smooth); return true;
+    case GL_GENERATE_MIPMAP_HINT:     put_int(s, (GLint)ctx->hints.generate_mipmap); return true;
+    case GL_TEXTURE_COMPRESSION_HINT: put_int(s, (GLint)ctx->hints.texture_compression); return true;
     case GL_CURRENT_TEXTURE_COORDS: put_floats(s, KIND_FLOAT, 4, ctx->current.texcoord[ctx->transform.active_texture]); return true;
 
     /* Framebuffer */

@@ -87,13 +87,16 @@ void immediate_flush(struct gl_context *ctx)
 {
     struct immediate *im = &ctx->immediate;
     if (im->prim_count == 0 || im->inside) {
-        if (!im->inside)
+        if (!im->inside) {
             im->count = 0;
+            lighting_batch_done(ctx);
+        }
         return;
     }
     draw_prims(ctx, im->verts, im->count, im->prims, im->prim_count);
     im->prim_count = 0;
     im->count = 0;
+    lighting_batch_done(ctx);
 }
 
 void immediate_fill_vertex(struct vertex *v, const struct current_attribs *cur, const GLfloat pos[4])
@@ -123,7 +126,8 @@ void immediate_emit_vertex(struct gl_context *ctx, GLfloat x, GLfloat y, GLfloat
         im->capacity = cap;
     }
     const GLfloat pos[4] = { x, y, z, w };
-    immediate_fill_vertex(&im->verts[im->count++], &ctx->current, pos);
+    immediate_fill_vertex(&im->verts[im->count], &ctx->current, pos);
+    im->verts[im->count++].material_snapshot = ctx->lighting.current_snapshot;
 }
 
 /* ---- glVertex ---------------------------------------------------------------------------- */

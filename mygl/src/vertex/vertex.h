@@ -61,6 +61,7 @@ struct vertex {
     GLfloat secondary_color[4];
     GLfloat fog_coord;
     GLboolean edge_flag;
+    int material_snapshot;     /* lighting: glMaterial between glBegin/glEnd (state/lighting.h) */
     /* outputs */
     GLfloat clip[4];           /* clip coordinates (MVP x obj) */
     GLfloat win[4];            /* window x, y (y-down, llvmpipe's space), z, and 1/w */

@@ -46,6 +46,22 @@ void vertex_stage_prepare(struct gl_context *ctx)
     update_viewport(ctx, &ctx->draw.vp);
     ctx->draw.vary_mask = VARYMASK_COLOR0;
     ctx->draw.two_sided = false;
+    /* Lighting and fog (state/lighting.h, state/fog.h). */
+    if (ctx->lighting.enabled) {
+        lighting_prepare(ctx);
+        if (ctx->lighting.derived.separate)
+            ctx->draw.vary_mask |= VARYMASK_COLOR1;
+        if (ctx->lighting.derived.two_side) {
+            ctx->draw.two_sided = true;
+            ctx->draw.vary_mask |= VARYMASK_BCOLOR0;
+            if (ctx->lighting.derived.separate)
+                ctx->draw.vary_mask |= VARYMASK_BCOLOR1;
+        }
+    }
+    if (ctx->fog.enabled) {
+        fog_prepare(ctx);
+        ctx->draw.vary_mask |= VARYMASK_FOG;
+    }
 }
 
 void draw_window_position(const struct viewport_xform *vp, struct vertex *v)
@@ -74,8 +90,16 @@ void vertex_stage_run(struct gl_context *ctx, struct vertex *verts, int count)
         for (int k = 0; k < 4; k++)
             v->clip[k] = x * m[k] + y * m[4 + k] + z * m[8 + k] + w * m[12 + k];
         v->clipmask = clip_mask(v->clip);
-        for (int k = 0; k < 4; k++)
-            v->vary[VARY_COLOR0 + k] = clamp01(v->color[k]);
+        /* Colours: lit (vertex/lighting_shade.c) or the vertex colour; then the fog coordinate. */
+        float eye_z = 0.0f;
+        bool have_eye_z = false;
+        if (ctx->lighting.enabled)
+            have_eye_z = lighting_shade_vertex(ctx, v, &eye_z);
+        else
+            for (int k = 0; k < 4; k++)
+                v->vary[VARY_COLOR0 + k] = clamp01(v->color[k]);
+        if (ctx->fog.enabled)
+            fog_vertex(ctx, v, have_eye_z, eye_z);
         if (v->clipmask == 0)
             draw_window_position(vp, v);
     }

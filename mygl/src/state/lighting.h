@@ -1,0 +1,113 @@
+/*
+ * lighting.h — lighting state (lights, light model, materials, colour material, normal
+ * normalisation) as GL 1.5 and Mesa 22.3 keep it, plus the per-draw values the vertex stage derives
+ * from it (llvmpipe-facts §6, llvmpipe-lighting-facts).
+ *
+ *   light_api.c       glLight*, glLightModel*, glGetLight*
+ *   material_api.c    glMaterial*, glGetMaterial*, glColorMaterial, the per-batch material snapshots
+ *   normal_api.c      glNormal* (vertex/)
+ *   lighting_setup.c  per-draw derivation: object or eye space, light positions, half vectors
+ *   lighting_shade.c  per-vertex lighting in llvmpipe's arithmetic
+ */
+#ifndef MYGL_LIGHTING_H
+#define MYGL_LIGHTING_H
+
+#include <GL/gl.h>
+#include <stdbool.h>
+
+#include "config.h"
+
+struct gl_context;
+struct vertex;
+
+struct light {
+    bool enabled;
+    GLfloat ambient[4], diffuse[4], specular[4];
+    GLfloat eye_position[4];      /* glLight(GL_POSITION) times the modelview of that moment */
+    GLfloat spot_direction[3];    /* times the modelview's upper 3x3 of that moment */
+    GLfloat spot_exponent;
+    GLfloat spot_cutoff;
+    GLfloat cos_cutoff;           /* cosf((float)(cutoff * pi / 180)), clamped to >= 0 */
+    GLfloat attenuation[3];       /* constant, linear, quadratic */
+};
+
+/* Material attributes, Mesa's order; the face is the first index of material[]. */
+enum {
+    MAT_AMBIENT,
+    MAT_DIFFUSE,
+    MAT_SPECULAR,
+    MAT_EMISSION,
+    MAT_SHININESS,                /* [0] */
+    MAT_INDEXES,                  /* [0..2]: ambient, diffuse, specular indexes */
+    MAT_ATTRIB_COUNT
+};
+#define MAT_BIT(face, attr) (1u << ((face) * MAT_ATTRIB_COUNT + (attr)))
+
+struct material {
+    GLfloat attr[MAT_ATTRIB_COUNT][4];
+};
+
+/* Per-draw derivation, one enabled light. */
+struct light_derived {
+    const struct light *light;
+    bool positional;              /* eye_position.w != 0 */
+    bool spot;                    /* cutoff != 180 */
+    bool attenuated;              /* constant != 1 or linear != 0 or quadratic != 0 */
+    GLfloat position[3];          /* directional: normalised direction; positional: position / w */
+    GLfloat half[3];              /* directional, infinite viewer: the CPU half vector */
+    GLfloat spot_dir[3];          /* normalised twice */
+};
+
+struct lighting_derived {
+    bool eye_space;               /* ctx->_NeedEyeCoords */
+    bool shininess_zero;          /* material_shininess_is_zero of the program key */
+    bool need_eye_position;       /* the program computes the full eye position */
+    bool two_side, separate, local_viewer;
+    bool normalize, rescale;
+    GLfloat normal_scale;         /* STATE_NORMAL_SCALE in eye space */
+    unsigned cm_mask;             /* MAT_BITs taken from the vertex colour */
+    int count;
+    struct light_derived l[MYGL_MAX_LIGHTS];
+};
+
+struct lighting_state {
+    bool enabled;                 /* GL_LIGHTING */
+    struct light light[MYGL_MAX_LIGHTS];
+    GLfloat model_ambient[4];
+    bool local_viewer, two_side;
+    GLenum color_control;         /* GL_SINGLE_COLOR or GL_SEPARATE_SPECULAR_COLOR */
+    struct material material[2];  /* front, back */
+    bool color_material;          /* GL_COLOR_MATERIAL */
+    GLenum cm_face, cm_mode;
+    bool normalize, rescale_normal;
+
+    /* glMaterial between glBegin and glEnd: every call adds a snapshot of both faces; the vertices
+     * of the waiting batch name the one they were given under (vertex.material_snapshot).  Snapshot 0
+     * is the material before the first such call.  Cleared when the batch is drawn. */
+    struct material (*snapshots)[2];
+    int snapshot_count, snapshot_capacity;
+    int current_snapshot;
+    unsigned varying_mask;        /* MAT_BITs set per vertex in the batch */
+
+    struct lighting_derived derived;
+};
+
+void lighting_init(struct lighting_state *ls);
+void lighting_free(struct lighting_state *ls);
+
+/* glEnable/glDisable side effects (GL_COLOR_MATERIAL copies the current colour). */
+void lighting_enable_changed(struct gl_context *ctx, GLenum cap);
+/* Copy the current colour into the tracked materials (while GL_COLOR_MATERIAL is on). */
+void lighting_sync_color_material(struct gl_context *ctx);
+/* The MAT_BITs glColorMaterial(face, mode) tracks, 0 if either is invalid. */
+unsigned lighting_color_material_bits(GLenum face, GLenum mode);
+/* The batch was drawn: forget the per-vertex material snapshots. */
+void lighting_batch_done(struct gl_context *ctx);
+
+/* Per draw (vertex_stage_prepare), with the modelview analysed. */
+void lighting_prepare(struct gl_context *ctx);
+/* Per vertex: write the colour varyings; *eye_z gets the eye-space z when the lighting program
+ * computed the eye position (the fog coordinate then reuses it), and the return value says so. */
+bool lighting_shade_vertex(const struct gl_context *ctx, struct vertex *v, float *eye_z);
+
+#endif
