@@ -30,13 +30,14 @@ static void init_pixel_store(struct pixel_store *p)
     p->alignment = 4;
 }
 
-struct gl_context *context_create(void)
+struct gl_context *context_create(struct gl_context *share)
 {
     struct gl_context *ctx = calloc(1, sizeof(*ctx));
     if (!ctx)
         return NULL;
     ctx->span = malloc(sizeof(*ctx->span));
-    if (!ctx->span) {
+    if (!ctx->span || !dlist_init(&ctx->dlist, share ? &share->dlist : NULL)) {
+        free(ctx->span);
         free(ctx);
         return NULL;
     }
@@ -73,6 +74,7 @@ struct gl_context *context_create(void)
     fog_init(&ctx->fog);
     hint_init(&ctx->hints);
     arrays_init(&ctx->arrays);
+    feedback_init(&ctx->feedback);
     ctx->osmesa.y_up = true;
     return ctx;
 }
@@ -83,6 +85,7 @@ void context_destroy(struct gl_context *ctx)
         return;
     immediate_free(&ctx->immediate);
     lighting_free(&ctx->lighting);
+    dlist_free(&ctx->dlist);
     framebuffer_free(&ctx->fb);
     free(ctx->osmesa.depth_copy);
     free(ctx->span);

@@ -18,6 +18,8 @@
 #include "vertex/vertex.h"
 #include "vertex/draw.h"
 #include "vertex/arrays.h"
+#include "feedback/feedback.h"
+#include "dlist/dlist.h"
 #include "rasterize/span.h"
 #include "state/lighting.h"
 #include "state/fog.h"
@@ -101,6 +103,8 @@ struct gl_context {
     struct immediate immediate;       /* glBegin/glEnd vertices waiting to be drawn */
     struct client_arrays arrays;      /* vertex arrays (client state) */
     struct client_attrib_stack client_attrib;
+    struct feedback_state feedback;   /* glRenderMode, feedback and selection */
+    struct dlist_state dlist;         /* display lists */
     struct draw_state draw;           /* derived per draw */
     struct lighting_state lighting;   /* lights, materials, normals (state/lighting.h) */
     struct fog_state fog;             /* glFog (state/fog.h) */
@@ -112,7 +116,8 @@ struct gl_context {
 struct gl_context *context_current(void);
 void context_set_current(struct gl_context *ctx);
 
-struct gl_context *context_create(void);
+/* A new context with OSMesa's defaults; display lists are shared with `share` if given. */
+struct gl_context *context_create(struct gl_context *share);
 void context_destroy(struct gl_context *ctx);
 
 /* Record an error; only the first one is kept until glGetError reads it. */

@@ -93,7 +93,9 @@ void immediate_flush(struct gl_context *ctx)
         }
         return;
     }
+    ctx->draw.indexed = im->from_list;   /* display lists play back as indexed draws */
     draw_prims(ctx, im->verts, im->count, im->prims, im->prim_count);
+    ctx->draw.indexed = false;
     im->prim_count = 0;
     im->count = 0;
     lighting_batch_done(ctx);
