@@ -7,6 +7,9 @@
  * glHint calls, valid and invalid, with every glGetError, glGetLight*, glGetMaterial*, glGet* and
  * glIsEnabled result printed.
  *
+ * Part 3 (feedback): 600 random lit triangles under two-sided lighting through GL_FEEDBACK/GL_3D_COLOR,
+ * CCW and CW, smooth and flat: back faces return the back colour.
+ *
  * Part 2 (lighting): random cases.  Each case sets up a random modelview (rotations, translations,
  * uniform and general scales, gluLookAt, glLoadMatrix, glLoadIdentity) with the light positions and
  * spot directions given somewhere inside that sequence, 1-3 random lights (directional, positional with
@@ -341,6 +344,54 @@ static void state_part(void)
     glDisable(GL_LIGHTING); glDisable(GL_LIGHT7); glDisable(GL_NORMALIZE); glDisable(GL_RESCALE_NORMAL);
     glDisable(GL_FOG); glDisable(GL_COLOR_MATERIAL); put_err("disables");
     dump_gets();
+}
+
+static void rand_dir(GLfloat d[3]);
+static float frand(float lo, float hi);
+
+/* ---- part 3: feedback colours of two-sided lighting ------------------------------------------------- */
+
+/* GL_FEEDBACK returns COL0, or BFC0 for back-facing triangles under two-sided lighting (the draw module's
+ * twoside stage runs before feedback: llvmpipe-lighting-facts §0.1). */
+static void feedback_part(void)
+{
+    static GLfloat fb[60000];
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glViewport(0, 0, W, H);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+    const GLfloat bd[4] = { 0.1f, 0.9f, 0.3f, 1.0f }, fs[4] = { 0.7f, 0.7f, 0.7f, 1.0f };
+    glMaterialfv(GL_BACK, GL_DIFFUSE, bd);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, fs);
+    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 20.0f);
+    glFeedbackBuffer(60000, GL_3D_COLOR, fb);
+    glRenderMode(GL_FEEDBACK);
+    for (int i = 0; i < 600; i++) {
+        if (i == 300) glFrontFace(GL_CW);
+        if (i == 450) glShadeModel(GL_FLAT);
+        glBegin(GL_TRIANGLES);
+        for (int k = 0; k < 3; k++) {
+            GLfloat n[3];
+            rand_dir(n);
+            glNormal3fv(n);
+            const float x = frand(-1, 1), y = frand(-1, 1);
+            glVertex3f(x, y, 0.0f);
+        }
+        glEnd();
+    }
+    const GLint n = glRenderMode(GL_RENDER);
+    printf("# feedback values\n");
+    put_i("fbcount", &n, 1);
+    for (GLint i = 0; i + 8 <= n; i += 8)
+        put_f("fb", &fb[i], 8);
+    glFrontFace(GL_CCW);
+    glShadeModel(GL_SMOOTH);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
+    put_err("feedback");
 }
 
 /* ---- part 2: lit pixels -------------------------------------------------------------------------- */
@@ -758,6 +809,7 @@ int main(void)
     state_part();
     if (seed)
         rng = (uint32_t)strtoul(seed, NULL, 0) | 1u;
+    feedback_part();
     const unsigned long long state_cases = n_cases;
 
     /* Fresh defaults for part 2 would need a new context; reset what part 1 changed instead. */

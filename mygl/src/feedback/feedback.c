@@ -28,7 +28,16 @@ static void token(struct feedback_state *fs, GLfloat value)
     fs->count++;
 }
 
+static void feedback_vertex_color(struct gl_context *ctx, const struct vertex *v, int color_slot);
+
 static void feedback_vertex(struct gl_context *ctx, const struct vertex *v)
+{
+    feedback_vertex_color(ctx, v, VARY_COLOR0);
+}
+
+/* color_slot: VARY_BCOLOR0 for a back-facing triangle under two-sided lighting (the draw module's
+ * twoside stage runs before feedback: llvmpipe-lighting-facts §0.1). */
+static void feedback_vertex_color(struct gl_context *ctx, const struct vertex *v, int color_slot)
 {
     struct feedback_state *fs = &ctx->feedback;
     token(fs, v->win[0]);
@@ -39,7 +48,7 @@ static void feedback_vertex(struct gl_context *ctx, const struct vertex *v)
         token(fs, 1.0f / v->win[3]);
     if (fs->type == GL_3D_COLOR || fs->type == GL_3D_COLOR_TEXTURE || fs->type == GL_4D_COLOR_TEXTURE)
         for (int i = 0; i < 4; i++)
-            token(fs, v->vary[VARY_COLOR0 + i]);
+            token(fs, v->vary[color_slot + i]);
     if (fs->type == GL_3D_COLOR_TEXTURE || fs->type == GL_4D_COLOR_TEXTURE) {
         const bool has_tex = ctx->draw.vary_mask & VARYMASK_TEX0;
         for (int i = 0; i < 4; i++)
@@ -114,9 +123,18 @@ void feedback_triangle(struct gl_context *ctx, const struct vertex *v0, const st
     }
     token(fs, (GLfloat)GL_POLYGON_TOKEN);
     token(fs, 3.0f);
-    feedback_vertex(ctx, v0);
-    feedback_vertex(ctx, v1);
-    feedback_vertex(ctx, v2);
+    int color_slot = VARY_COLOR0;
+    if (ctx->draw.two_sided) {
+        /* The twoside stage's facing: the sign of the same float determinant as the cull stage. */
+        const float ex = v0->win[0] - v2->win[0], ey = v0->win[1] - v2->win[1];
+        const float fx = v1->win[0] - v2->win[0], fy = v1->win[1] - v2->win[1];
+        const bool ccw = ex * fy - ey * fx < 0.0f;
+        if (ccw != (ctx->polygon.front_face == GL_CCW))
+            color_slot = VARY_BCOLOR0;
+    }
+    feedback_vertex_color(ctx, v0, color_slot);
+    feedback_vertex_color(ctx, v1, color_slot);
+    feedback_vertex_color(ctx, v2, color_slot);
 }
 
 void feedback_new_primitive(struct gl_context *ctx)
