@@ -105,7 +105,8 @@ void lighting_prepare(struct gl_context *ctx)
     d->rescale = ls->rescale_normal;
     d->cm_mask = ls->color_material ? lighting_color_material_bits(ls->cm_face, ls->cm_mode) : 0;
 
-    /* _NeedEyeCoords (facts §1.1). */
+    /* _NeedEyeCoords (facts §1.1).  Not yet here: eye-linear or sphere-map texgen and point-size
+     * attenuation also force eye space (light.c:_mesa_update_tnl_spaces); add them when they land. */
     bool eye = !length_preserving || d->local_viewer || d->separate;
     bool any_positional = false;
     for (int i = 0; i < MYGL_MAX_LIGHTS; i++) {
