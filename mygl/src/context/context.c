@@ -69,12 +69,14 @@ struct gl_context *context_create(struct gl_context *share)
     ctx->current.secondary_color[3] = 1.0f;
     ctx->current.edge_flag = GL_TRUE;
 
+    fragops_init(ctx);
     immediate_init(&ctx->immediate);
     lighting_init(&ctx->lighting);
     fog_init(&ctx->fog);
     hint_init(&ctx->hints);
     arrays_init(&ctx->arrays);
     feedback_init(&ctx->feedback);
+    lines_points_init(&ctx->lines_points);
     ctx->osmesa.y_up = true;
     return ctx;
 }

@@ -21,6 +21,8 @@
 #include "feedback/feedback.h"
 #include "dlist/dlist.h"
 #include "rasterize/span.h"
+#include "state/lines_points.h"
+#include "fragment/fragops_state.h"
 #include "state/lighting.h"
 #include "state/fog.h"
 #include "state/hint.h"
@@ -106,10 +108,12 @@ struct gl_context {
     struct feedback_state feedback;   /* glRenderMode, feedback and selection */
     struct dlist_state dlist;         /* display lists */
     struct draw_state draw;           /* derived per draw */
+    struct lines_points_state lines_points; /* points, lines, polygon modes (state/lines_points.h) */
     struct lighting_state lighting;   /* lights, materials, normals (state/lighting.h) */
     struct fog_state fog;             /* glFog (state/fog.h) */
     struct hint_state hints;          /* glHint (state/hint.h) */
     struct span *span;                /* scratch: the fragments being shaded */
+    struct fragops_state ops;         /* per-fragment operations and the pixel path */
 };
 
 /* The thread's current context (NULL if none). */

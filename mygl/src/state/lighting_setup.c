@@ -105,9 +105,11 @@ void lighting_prepare(struct gl_context *ctx)
     d->rescale = ls->rescale_normal;
     d->cm_mask = ls->color_material ? lighting_color_material_bits(ls->cm_face, ls->cm_mode) : 0;
 
-    /* _NeedEyeCoords (facts §1.1).  Not yet here: eye-linear or sphere-map texgen and point-size
-     * attenuation also force eye space (light.c:_mesa_update_tnl_spaces); add them when they land. */
-    bool eye = !length_preserving || d->local_viewer || d->separate;
+    /* _NeedEyeCoords (facts §1.1), including point-size attenuation (ctx->Point._Attenuated).  Not yet
+     * here: eye-linear or sphere-map texgen also forces eye space (light.c:_mesa_update_tnl_spaces). */
+    const GLfloat *pa = ctx->lines_points.point_attenuation;
+    bool eye = !length_preserving || d->local_viewer || d->separate ||
+               pa[0] != 1.0f || pa[1] != 0.0f || pa[2] != 0.0f;
     bool any_positional = false;
     for (int i = 0; i < MYGL_MAX_LIGHTS; i++) {
         const struct light *l = &ls->light[i];

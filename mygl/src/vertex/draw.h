@@ -23,6 +23,7 @@ struct draw_state {
     unsigned vary_mask;        /* VARYMASK_* of the varyings this draw produces */
     bool two_sided;            /* back-facing triangles take the BCOLOR slots */
     bool indexed;              /* an indexed draw (glDrawElements): quads always decompose */
+    int smooth_kind;           /* SMOOTH_NONE/POINT/LINE: which coverage VARY_AA feeds (draw_pipe.h) */
 };
 
 void draw_prims(struct gl_context *ctx, struct vertex *verts, int count,
