@@ -106,11 +106,12 @@ void feedback_triangle(struct gl_context *ctx, const struct vertex *v0, const st
     token(fs, 3.0f);
     int color_slot = VARY_COLOR0;
     if (ctx->draw.two_sided) {
-        /* The twoside stage's facing: the sign of the same float determinant as the cull stage. */
+        /* The twoside stage's test on the cull stage's float determinant: back when det * sign < 0
+         * with sign -1 for CCW fronts, so a zero determinant keeps the front colours. */
         const float ex = v0->win[0] - v2->win[0], ey = v0->win[1] - v2->win[1];
         const float fx = v1->win[0] - v2->win[0], fy = v1->win[1] - v2->win[1];
-        const bool ccw = ex * fy - ey * fx < 0.0f;
-        if (ccw != (ctx->polygon.front_face == GL_CCW))
+        const float det = ex * fy - ey * fx;
+        if (ctx->polygon.front_face == GL_CCW ? det > 0.0f : det < 0.0f)
             color_slot = VARY_BCOLOR0;
     }
     feedback_vertex_color(ctx, v0, color_slot);

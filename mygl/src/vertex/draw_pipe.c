@@ -239,7 +239,10 @@ static void post_clip_tri(struct gl_context *ctx, const struct vertex *v0, const
         struct vertex ov[3] = { *v0, *v1, *v2 };
         polygon_offset_vertices(ctx, mode, &ov[0], &ov[1], &ov[2]);
         const struct vertex *pv = provoking == v0 ? &ov[0] : provoking == v1 ? &ov[1] : provoking == v2 ? &ov[2] : provoking;
-        unfilled_tri(ctx, &ov[0], &ov[1], &ov[2], flags, pv, mode, !front);
+        /* The twoside stage's test is det * sign < 0 (sign -1 for CCW fronts): a zero-area triangle
+         * takes the back polygon mode above but the FRONT colours (measured). */
+        const bool back_colors = ctx->polygon.front_face == GL_CCW ? det > 0.0f : det < 0.0f;
+        unfilled_tri(ctx, &ov[0], &ov[1], &ov[2], flags, pv, mode, back_colors);
         return;
     }
     {
