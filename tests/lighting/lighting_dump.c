@@ -10,6 +10,9 @@
  * Part 3 (feedback): 600 random lit triangles under two-sided lighting through GL_FEEDBACK/GL_3D_COLOR,
  * CCW and CW, smooth and flat: back faces return the back colour.
  *
+ * Part 4 (batches): glMaterial between glBegin and glEnd after complete blocks of the same batch,
+ * read through GL_FEEDBACK.
+ *
  * Part 2 (lighting): random cases.  Each case sets up a random modelview (rotations, translations,
  * uniform and general scales, gluLookAt, glLoadMatrix, glLoadIdentity) with the light positions and
  * spot directions given somewhere inside that sequence, 1-3 random lights (directional, positional with
@@ -392,6 +395,73 @@ static void feedback_part(void)
     glShadeModel(GL_SMOOTH);
     glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
     put_err("feedback");
+}
+
+/* ---- part 4: glMaterial between glBegin and glEnd splits the batch ----------------------------------- */
+
+static void fb_triangle(void)
+{
+    for (int k = 0; k < 3; k++) {
+        GLfloat n[3];
+        rand_dir(n);
+        glNormal3fv(n);
+        const float x = frand(-1, 1), y = frand(-1, 1);
+        glVertex3f(x, y, 0.0f);
+    }
+}
+
+/* Blocks before the first per-vertex glMaterial of a batch are drawn with the material uniform (Mesa's
+ * vbo upgrades its vertex format and draws them first); the ones after see it per vertex, which for the
+ * shininess means the real LIT with exponent 0 instead of the degenerate one. */
+static void material_batch_part(void)
+{
+    static GLfloat fb[60000];
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    const GLfloat lp[4] = { 1.0f, 0.0f, -0.6f, 0.0f }, sp[4] = { 1, 1, 1, 1 };
+    glLightfv(GL_LIGHT0, GL_POSITION, lp);
+    glMaterialfv(GL_FRONT, GL_SPECULAR, sp);
+    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 0.0f);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
+    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_FALSE);
+    glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SINGLE_COLOR);
+    for (int mode = 0; mode < 2; mode++) {
+        glFeedbackBuffer(60000, GL_3D_COLOR, fb);
+        glRenderMode(GL_FEEDBACK);
+        for (int rep = 0; rep < 8; rep++) {
+            glBegin(GL_TRIANGLES);
+            for (int i = 0; i < 8; i++)
+                fb_triangle();
+            glEnd();
+            glBegin(GL_TRIANGLES);
+            fb_triangle();
+            if (mode == 0) {
+                glMaterialf(GL_FRONT, GL_SHININESS, 0.0f);
+            } else {
+                const GLfloat e[4] = { 0.02f * (float)rep, 0.0f, 0.01f, 1.0f };
+                glMaterialfv(GL_FRONT, GL_EMISSION, e);
+            }
+            for (int i = 0; i < 8; i++)
+                fb_triangle();
+            glEnd();
+            glBegin(GL_TRIANGLES);
+            for (int i = 0; i < 8; i++)
+                fb_triangle();
+            glEnd();
+            glFlush();
+        }
+        const GLint n = glRenderMode(GL_RENDER);
+        printf("# material batch mode %d\n", mode);
+        put_i("mbcount", &n, 1);
+        for (GLint i = 0; i + 8 <= n; i += 8)
+            put_f("mb", &fb[i], 8);
+    }
+    glDisable(GL_LIGHT0);
+    put_err("material_batch");
 }
 
 /* ---- part 2: lit pixels -------------------------------------------------------------------------- */
@@ -810,6 +880,7 @@ int main(void)
     if (seed)
         rng = (uint32_t)strtoul(seed, NULL, 0) | 1u;
     feedback_part();
+    material_batch_part();
     const unsigned long long state_cases = n_cases;
 
     /* Fresh defaults for part 2 would need a new context; reset what part 1 changed instead. */

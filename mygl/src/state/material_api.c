@@ -165,6 +165,11 @@ static void material_fv(struct gl_context *ctx, GLenum face, GLenum pname, const
         /* A per-vertex attribute of the batch from now on. */
         if (update == 0)
             return;
+        /* A material attribute new to the batch upgrades Mesa's vbo vertex format, which draws the
+         * blocks completed so far on their own, with the material still uniform there (measured:
+         * otherwise their shininess counts as per-vertex, 264 feedback values wrong in a probe). */
+        if (update & ~ls->varying_mask)
+            immediate_flush_completed(ctx);
         if (ls->snapshot_count == 0 && !push_snapshot(ctx))
             return;
         ls->varying_mask |= update;

@@ -101,6 +101,41 @@ void immediate_flush(struct gl_context *ctx)
     lighting_batch_done(ctx);
 }
 
+void immediate_flush_completed(struct gl_context *ctx)
+{
+    struct immediate *im = &ctx->immediate;
+    if (!im->inside)
+        return;
+    /* Mesa's vbo_exec_wrap_buffers: the open block's complete primitives go into the draw too and only
+     * the unfinished tail is carried over.  Done here for the independent primitive types; a strip,
+     * fan, loop or polygon is carried over whole (Mesa would split it: not modelled). */
+    struct immediate_prim open = im->prims[im->prim_count];
+    const int n_open = im->count - open.start;
+    int keep;
+    switch (open.mode) {
+    case GL_POINTS:    keep = 0; break;
+    case GL_LINES:     keep = n_open % 2; break;
+    case GL_TRIANGLES: keep = n_open % 3; break;
+    case GL_QUADS:     keep = n_open % 4; break;
+    default:           keep = n_open; break;
+    }
+    const int done = n_open - keep;
+    int prims = im->prim_count;
+    if (done > 0) {
+        im->prims[prims].count = done;
+        prims++;
+    }
+    if (prims == 0)
+        return;
+    draw_prims(ctx, im->verts, open.start + done, im->prims, prims);
+    memmove(im->verts, im->verts + open.start + done, (size_t)keep * sizeof(*im->verts));
+    im->count = keep;
+    open.start = 0;
+    open.count = 0;
+    im->prims[0] = open;
+    im->prim_count = 0;
+}
+
 void immediate_fill_vertex(struct vertex *v, const struct current_attribs *cur, const GLfloat pos[4])
 {
     memcpy(v->obj, pos, sizeof(v->obj));

@@ -93,6 +93,9 @@ struct gl_context;
 
 /* Draw everything the immediate buffer holds (no-op if empty). */
 void immediate_flush(struct gl_context *ctx);
+/* Between glBegin and glEnd: draw the blocks completed before the open one as a draw of their own and
+ * keep the open block's vertices (Mesa's vbo does this when a new per-vertex attribute appears). */
+void immediate_flush_completed(struct gl_context *ctx);
 void immediate_init(struct immediate *im);
 /* Append a vertex with the current attributes (inside glBegin/glEnd only). */
 void immediate_emit_vertex(struct gl_context *ctx, GLfloat x, GLfloat y, GLfloat z, GLfloat w);
