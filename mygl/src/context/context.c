@@ -76,6 +76,9 @@ struct gl_context *context_create(struct gl_context *share)
     hint_init(&ctx->hints);
     arrays_init(&ctx->arrays);
     feedback_init(&ctx->feedback);
+    misc_state_init(&ctx->misc);
+    buffers_init(&ctx->buffers);
+    queries_init(&ctx->queries);
     lines_points_init(&ctx->lines_points);
     ctx->osmesa.y_up = true;
     return ctx;
@@ -88,6 +91,8 @@ void context_destroy(struct gl_context *ctx)
     immediate_free(&ctx->immediate);
     lighting_free(&ctx->lighting);
     dlist_free(&ctx->dlist);
+    buffers_free(&ctx->buffers);
+    queries_free(&ctx->queries);
     framebuffer_free(&ctx->fb);
     free(ctx->osmesa.depth_copy);
     free(ctx->span);

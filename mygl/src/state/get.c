@@ -209,8 +209,6 @@ static bool fetch_state(const struct gl_context *ctx, GLenum pname, struct state
     case GL_INDEX_MODE:     put_int(s, 0); return true;
     case GL_DOUBLEBUFFER:   put_int(s, 0); return true;
     case GL_STEREO:         put_int(s, 0); return true;
-    case GL_DRAW_BUFFER:    put_int(s, GL_FRONT); return true;
-    case GL_READ_BUFFER:    put_int(s, GL_FRONT); return true;
     case GL_SUBPIXEL_BITS:  put_int(s, MYGL_SUBPIXEL_BITS); return true;
 
     /* Limits */
@@ -339,9 +337,22 @@ static bool fetch_state(const struct gl_context *ctx, GLenum pname, struct state
     default:
         break;
     }
+    /* Hints, colour index, draw/read buffers, sample coverage (misc_state.c). */
+    {
+        GLdouble v;
+        int n;
+        if (misc_state_get(ctx, pname, &v, &n)) {
+            const bool is_float = pname == GL_CURRENT_INDEX || pname == GL_INDEX_CLEAR_VALUE ||
+                                  pname == GL_SAMPLE_COVERAGE_VALUE;
+            s->kind = is_float ? KIND_FLOAT : KIND_INT;
+            s->count = n;
+            s->v[0] = v;
+            return true;
+        }
+    }
     /* Vertex-array client state. */
     GLint array_value;
-    if (arrays_get(ctx, pname, &array_value)) {
+    if (arrays_get(ctx, pname, &array_value) || buffers_get(ctx, pname, &array_value)) {
         put_int(s, array_value);
         return true;
     }
