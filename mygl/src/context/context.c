@@ -73,7 +73,6 @@ struct gl_context *context_create(struct gl_context *share)
     immediate_init(&ctx->immediate);
     lighting_init(&ctx->lighting);
     fog_init(&ctx->fog);
-    hint_init(&ctx->hints);
     arrays_init(&ctx->arrays);
     feedback_init(&ctx->feedback);
     misc_state_init(&ctx->misc);

@@ -28,7 +28,6 @@
 #include "fragment/fragops_state.h"
 #include "state/lighting.h"
 #include "state/fog.h"
-#include "state/hint.h"
 
 /* One matrix stack (modelview, projection, or one texture unit's). */
 struct matrix_stack {
@@ -117,7 +116,6 @@ struct gl_context {
     struct lines_points_state lines_points; /* points, lines, polygon modes (state/lines_points.h) */
     struct lighting_state lighting;   /* lights, materials, normals (state/lighting.h) */
     struct fog_state fog;             /* glFog (state/fog.h) */
-    struct hint_state hints;          /* glHint (state/hint.h) */
     struct span *span;                /* scratch: the fragments being shaded */
     struct fragops_state ops;         /* per-fragment operations and the pixel path */
 };

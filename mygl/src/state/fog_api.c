@@ -1,5 +1,5 @@
 /*
- * fog_api.c — glFog*, glHint(GL_FOG_HINT) and the per-draw fog constants, with Mesa 22.3's
+ * fog_api.c — glFog* and the per-draw fog constants (glHint lives in misc_state.c; GL_FOG_HINT has no effect), with Mesa 22.3's
  * validation (main/fog.c): mode LINEAR/EXP/EXP2 and the coordinate source FOG_COORD/FRAGMENT_DEPTH
  * else GL_INVALID_ENUM, a negative density GL_INVALID_VALUE, the colour clamped to [0, 1] (the
  * unclamped one kept too); glFogf/glFogi pass (p, 0, 0, 0) to the vector form.

@@ -164,7 +164,7 @@ static bool fetch_state(const struct gl_context *ctx, GLenum pname, struct state
     case GL_CURRENT_COLOR:          put_floats(s, KIND_SCALED, 4, ctx->current.color); return true;
     case GL_CURRENT_NORMAL:         put_floats(s, KIND_SCALED, 3, ctx->current.normal); return true;   /* FLOAT_TO_INT, measured */
 
-    /* Lighting and fog (state/lighting.h, state/fog.h, state/hint.h) */
+    /* Lighting and fog (state/lighting.h, state/fog.h) */
     case GL_LIGHTING:                 put_int(s, ctx->lighting.enabled); return true;
     case GL_LIGHT0: case GL_LIGHT1: case GL_LIGHT2: case GL_LIGHT3:
     case GL_LIGHT4: case GL_LIGHT5: case GL_LIGHT6: case GL_LIGHT7:
@@ -187,13 +187,6 @@ static bool fetch_state(const struct gl_context *ctx, GLenum pname, struct state
     case GL_FOG_COLOR:                put_floats(s, KIND_SCALED, 4, ctx->fog.color); return true;
     case GL_FOG_COORD_SRC:            put_int(s, (GLint)ctx->fog.coord_src); return true;
     case GL_CURRENT_FOG_COORD:        put_floats(s, KIND_FLOAT, 1, &ctx->current.fog_coord); return true;
-    case GL_FOG_HINT:                 put_int(s, (GLint)ctx->hints.fog); return true;
-    case GL_PERSPECTIVE_CORRECTION_HINT: put_int(s, (GLint)ctx->hints.perspective_correction); return true;
-    case GL_POINT_SMOOTH_HINT:        put_int(s, (GLint)ctx->hints.point_smooth); return true;
-    case GL_LINE_SMOOTH_HINT:         put_int(s, (GLint)ctx->hints.line_smooth); return true;
-    case GL_POLYGON_SMOOTH_HINT:      put_int(s, (GLint)ctx->hints.polygon_smooth); return true;
-    case GL_GENERATE_MIPMAP_HINT:     put_int(s, (GLint)ctx->hints.generate_mipmap); return true;
-    case GL_TEXTURE_COMPRESSION_HINT: put_int(s, (GLint)ctx->hints.texture_compression); return true;
     case GL_CURRENT_TEXTURE_COORDS: put_floats(s, KIND_FLOAT, 4, ctx->current.texcoord[ctx->transform.active_texture]); return true;
 
     /* Framebuffer */
