@@ -71,6 +71,8 @@ struct gl_context *context_create(struct gl_context *share)
 
     fragops_init(ctx);
     immediate_init(&ctx->immediate);
+    lighting_init(&ctx->lighting);
+    fog_init(&ctx->fog);
     arrays_init(&ctx->arrays);
     feedback_init(&ctx->feedback);
     misc_state_init(&ctx->misc);
@@ -88,6 +90,7 @@ void context_destroy(struct gl_context *ctx)
         return;
     immediate_free(&ctx->immediate);
     eval_free(&ctx->eval);
+    lighting_free(&ctx->lighting);
     dlist_free(&ctx->dlist);
     buffers_free(&ctx->buffers);
     queries_free(&ctx->queries);

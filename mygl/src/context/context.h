@@ -27,6 +27,8 @@
 #include "state/lines_points.h"
 #include "fragment/fragops_state.h"
 #include "eval/eval.h"
+#include "state/lighting.h"
+#include "state/fog.h"
 
 /* One matrix stack (modelview, projection, or one texture unit's). */
 struct matrix_stack {
@@ -113,6 +115,8 @@ struct gl_context {
     struct query_state queries;       /* occlusion queries */
     struct draw_state draw;           /* derived per draw */
     struct lines_points_state lines_points; /* points, lines, polygon modes (state/lines_points.h) */
+    struct lighting_state lighting;   /* lights, materials, normals (state/lighting.h) */
+    struct fog_state fog;             /* glFog (state/fog.h) */
     struct span *span;                /* scratch: the fragments being shaded */
     struct fragops_state ops;         /* per-fragment operations and the pixel path */
     struct eval_state eval;           /* evaluators (eval/eval.h) */

@@ -10,6 +10,7 @@ void fragment_process_span(struct gl_context *ctx, struct span *sp)
 {
     /* 1. texture application      (GL 1.5 §3.8) */
     /* 2. colour sum and fog       (§3.9, §3.10) */
+    fragment_color_sum_fog(ctx, sp);
     /* 2b. smooth point/line coverage, the end of the fragment shader (smooth_coverage.c) */
     fragment_smooth_coverage(ctx, sp);
     /* polygon stipple: a fragment-shader kill in llvmpipe (only for polygons) */

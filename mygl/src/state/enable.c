@@ -29,6 +29,15 @@ static bool *capability(struct gl_context *ctx, GLenum cap)
             return e;
     }
     switch (cap) {
+    /* Lighting and fog (state/lighting.h, state/fog.h) */
+    case GL_LIGHTING:       return &ctx->lighting.enabled;
+    case GL_LIGHT0: case GL_LIGHT1: case GL_LIGHT2: case GL_LIGHT3:
+    case GL_LIGHT4: case GL_LIGHT5: case GL_LIGHT6: case GL_LIGHT7:
+        return &ctx->lighting.light[cap - GL_LIGHT0].enabled;
+    case GL_COLOR_MATERIAL: return &ctx->lighting.color_material;
+    case GL_NORMALIZE:      return &ctx->lighting.normalize;
+    case GL_RESCALE_NORMAL: return &ctx->lighting.rescale_normal;
+    case GL_FOG:            return &ctx->fog.enabled;
     default:            return NULL;
     }
 }
@@ -45,6 +54,7 @@ static void set_enabled(GLenum cap, bool value)
         return;
     FLUSH_VERTICES(ctx);
     *flag = value;
+    lighting_enable_changed(ctx, cap);
 }
 
 GLAPI void GLAPIENTRY glEnable(GLenum cap)

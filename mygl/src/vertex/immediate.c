@@ -90,6 +90,7 @@ void immediate_flush(struct gl_context *ctx)
         if (!im->inside) {
             im->count = 0;
             im->per_vertex_attribs = 0;
+            lighting_batch_done(ctx);
         }
         return;
     }
@@ -100,6 +101,43 @@ void immediate_flush(struct gl_context *ctx)
     im->per_vertex_attribs = 0;
     im->prim_count = 0;
     im->count = 0;
+    lighting_batch_done(ctx);
+}
+
+void immediate_flush_completed(struct gl_context *ctx)
+{
+    struct immediate *im = &ctx->immediate;
+    if (!im->inside)
+        return;
+    /* Mesa's vbo_exec_wrap_buffers: the open block's complete primitives go into the draw too and only
+     * the unfinished tail is carried over.  Done here for the independent primitive types; a strip,
+     * fan, loop or polygon is carried over whole (Mesa would split it: not modelled). */
+    struct immediate_prim open = im->prims[im->prim_count];
+    const int n_open = im->count - open.start;
+    int keep;
+    switch (open.mode) {
+    case GL_POINTS:    keep = 0; break;
+    case GL_LINES:     keep = n_open % 2; break;
+    case GL_TRIANGLES: keep = n_open % 3; break;
+    case GL_QUADS:     keep = n_open % 4; break;
+    default:           keep = n_open; break;
+    }
+    const int done = n_open - keep;
+    int prims = im->prim_count;
+    if (done > 0) {
+        im->prims[prims].count = done;
+        prims++;
+    }
+    if (prims == 0)
+        return;
+    ctx->draw.uniform_attribs = ATTRIB_ALL & ~im->per_vertex_attribs;
+    draw_prims(ctx, im->verts, open.start + done, im->prims, prims);
+    memmove(im->verts, im->verts + open.start + done, (size_t)keep * sizeof(*im->verts));
+    im->count = keep;
+    open.start = 0;
+    open.count = 0;
+    im->prims[0] = open;
+    im->prim_count = 0;
 }
 
 void immediate_fill_vertex(struct vertex *v, const struct current_attribs *cur, const GLfloat pos[4])
@@ -129,7 +167,8 @@ void immediate_emit_vertex(struct gl_context *ctx, GLfloat x, GLfloat y, GLfloat
         im->capacity = cap;
     }
     const GLfloat pos[4] = { x, y, z, w };
-    immediate_fill_vertex(&im->verts[im->count++], &ctx->current, pos);
+    immediate_fill_vertex(&im->verts[im->count], &ctx->current, pos);
+    im->verts[im->count++].material_snapshot = ctx->lighting.current_snapshot;
 }
 
 /* ---- glVertex ---------------------------------------------------------------------------- */

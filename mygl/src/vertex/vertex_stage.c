@@ -56,8 +56,26 @@ void vertex_stage_prepare(struct gl_context *ctx)
     if (ctx->feedback.render_mode == GL_FEEDBACK)
         ctx->draw.vary_mask |= VARYMASK_TEX0;
     ctx->draw.two_sided = false;
-    /* Unlit, the primary colour output is a plain copy of the colour input. */
-    ctx->draw.uniform_vary_mask = (ctx->draw.uniform_attribs & ATTRIB_COLOR0) ? VARYMASK_COLOR0 : 0;
+    /* Lighting and fog (state/lighting.h, state/fog.h). */
+    if (ctx->lighting.enabled) {
+        lighting_prepare(ctx);
+        if (ctx->lighting.derived.separate)
+            ctx->draw.vary_mask |= VARYMASK_COLOR1;
+        if (ctx->lighting.derived.two_side) {
+            ctx->draw.two_sided = true;
+            ctx->draw.vary_mask |= VARYMASK_BCOLOR0;
+            if (ctx->lighting.derived.separate)
+                ctx->draw.vary_mask |= VARYMASK_BCOLOR1;
+        }
+    }
+    if (ctx->fog.enabled) {
+        fog_prepare(ctx);
+        ctx->draw.vary_mask |= VARYMASK_FOG;
+    }
+    /* Unlit, the primary colour output is a plain copy of the colour input (a uniform when no vertex
+     * of the draw set it); a lit colour is computed, so it is always interpolated. */
+    ctx->draw.uniform_vary_mask =
+        (!ctx->lighting.enabled && (ctx->draw.uniform_attribs & ATTRIB_COLOR0)) ? VARYMASK_COLOR0 : 0;
 }
 
 void draw_window_position(const struct viewport_xform *vp, struct vertex *v)
@@ -88,8 +106,16 @@ void vertex_stage_run(struct gl_context *ctx, struct vertex *verts, int count)
         v->clipmask = clip_mask(v->clip);
         if (ctx->ops.clip_user_mask)
             v->clipmask |= user_clip_mask(ctx, v->clip);
-        for (int k = 0; k < 4; k++)
-            v->vary[VARY_COLOR0 + k] = clamp01(v->color[k]);
+        /* Colours: lit (vertex/lighting_shade.c) or the vertex colour; then the fog coordinate. */
+        float eye_z = 0.0f;
+        bool have_eye_z = false;
+        if (ctx->lighting.enabled)
+            have_eye_z = lighting_shade_vertex(ctx, v, &eye_z);
+        else
+            for (int k = 0; k < 4; k++)
+                v->vary[VARY_COLOR0 + k] = clamp01(v->color[k]);
+        if (ctx->fog.enabled)
+            fog_vertex(ctx, v, have_eye_z, eye_z);
         if (ctx->draw.vary_mask & VARYMASK_TEX0)   /* feedback: the untransformed coordinate (see above) */
             for (int k = 0; k < 4; k++)
                 v->vary[VARY_TEX0 + k] = v->texcoord[0][k];
