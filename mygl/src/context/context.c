@@ -69,6 +69,7 @@ struct gl_context *context_create(void)
     ctx->current.edge_flag = GL_TRUE;
 
     immediate_init(&ctx->immediate);
+    texture_state_init(&ctx->texture);
     ctx->osmesa.y_up = true;
     return ctx;
 }
@@ -78,6 +79,7 @@ void context_destroy(struct gl_context *ctx)
     if (!ctx)
         return;
     immediate_free(&ctx->immediate);
+    texture_state_free(&ctx->texture);
     framebuffer_free(&ctx->fb);
     free(ctx->osmesa.depth_copy);
     free(ctx->span);

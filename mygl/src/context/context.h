@@ -17,6 +17,7 @@
 #include "vertex/vertex.h"
 #include "vertex/draw.h"
 #include "rasterize/span.h"
+#include "texture/texture.h"
 
 /* One matrix stack (modelview, projection, or one texture unit's). */
 struct matrix_stack {
@@ -108,6 +109,7 @@ struct gl_context {
     struct immediate immediate;       /* glBegin/glEnd vertices waiting to be drawn */
     struct draw_state draw;           /* derived per draw */
     struct span *span;                /* scratch: the fragments being shaded */
+    struct texture_state texture;     /* texture objects, units, environments, texgen (texture/) */
 };
 
 /* The thread's current context (NULL if none). */

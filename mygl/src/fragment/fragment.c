@@ -8,6 +8,7 @@
 void fragment_process_span(struct gl_context *ctx, struct span *sp)
 {
     /* 1. texture application      (GL 1.5 §3.8) */
+    fragment_texture(ctx, sp);
     /* 2. colour sum and fog       (§3.9, §3.10) */
     /* 3. scissor and alpha tests  (§4.1.2, §4.1.4) */
     /* 4. stencil and depth tests  (§4.1.5, §4.1.6) */

@@ -20,6 +20,13 @@ struct span {
     uint8_t live[SPAN_MAX];      /* 1 while the fragment survives */
     float z[SPAN_MAX];           /* window depth in [0, 1] */
     float attr[VARY_COUNT][SPAN_MAX];
+    /* Varyings anywhere in the primitive's planes.  Texture LOD needs the texcoords of the whole 2x2
+     * quad of a fragment, including quad pixels the primitive does not cover (llvmpipe-texture-facts
+     * §3.1), so the rasteriser lends its evaluator: eval(eval_data, slot, X, Y) returns slot's value at
+     * integer pixel (X, Y), y-down, computed exactly as attr[] is.  NULL when a rasteriser offers none
+     * (the texture stage then uses zero derivatives). */
+    float (*eval)(const void *eval_data, int slot, int x, int y);
+    const void *eval_data;
 };
 
 #endif

@@ -79,7 +79,22 @@ struct tri_shader {
     bool constant[VARY_COUNT];         /* flat: value fixed */
     float value[VARY_COUNT];           /* the flat value */
     struct plane p[VARY_COUNT];
+    signed char index[VARY_COUNT];     /* slot -> k, -1 if the slot is not active */
 };
+
+/* span->eval: a varying at any pixel, the same arithmetic as shade_run (for texture LOD). */
+static float tri_eval(const void *data, int slot, int x, int y)
+{
+    const struct tri_shader *ts = data;
+    const int k = ts->index[slot];
+    if (k < 0)
+        return 0.0f;
+    if (ts->constant[k])
+        return ts->value[k];
+    const float fx = (float)x, fy = (float)y;
+    const float rw = 1.0f / plane_eval(&ts->w, fx, fy);
+    return plane_eval(&ts->p[k], fx, fy) * rw;
+}
 
 static void shade_run(struct gl_context *ctx, const struct tri_shader *ts, bool front, int y, int x0, int x1)
 {
@@ -92,6 +107,8 @@ static void shade_run(struct gl_context *ctx, const struct tri_shader *ts, bool 
         sp->count = n;
         sp->front_facing = front;
         sp->vary_mask = ctx->draw.vary_mask;
+        sp->eval = tri_eval;
+        sp->eval_data = ts;
         float rw[SPAN_MAX];
         for (int i = 0; i < n; i++) {
             const float fx = (float)(start + i);
@@ -197,6 +214,8 @@ void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const stru
     const bool flat = ctx->polygon.shade_model == GL_FLAT;
     const int color_offset = (ctx->draw.two_sided && !front) ? VARY_BCOLOR0 - VARY_COLOR0 : 0;
     ts.count = 0;
+    for (int slot = 0; slot < VARY_COUNT; slot++)
+        ts.index[slot] = -1;
     for (unsigned mask = ctx->draw.vary_mask & ~(VARYMASK_BCOLOR0 | VARYMASK_BCOLOR1); mask; mask &= mask - 1) {
         const int group = __builtin_ctz(mask);
         const bool is_color = group == 0 || group == 1;
@@ -206,6 +225,7 @@ void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const stru
             const int src = is_color ? slot + color_offset : slot;
             const int k = ts.count++;
             ts.dst[k] = (unsigned char)slot;
+            ts.index[slot] = (signed char)k;
             ts.constant[k] = flat && is_color;
             if (ts.constant[k]) {
                 ts.value[k] = provoking->vary[src];

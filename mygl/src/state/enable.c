@@ -8,6 +8,13 @@ static bool *capability(struct gl_context *ctx, GLenum cap)
     case GL_DEPTH_TEST: return &ctx->fragment.depth_test;
     case GL_CULL_FACE:  return &ctx->polygon.cull_enabled;
     case GL_DITHER:     return &ctx->fragment.dither;
+    /* Texturing: per active unit (texture/texture.h) */
+    case GL_TEXTURE_1D:    return &ctx->texture.unit[ctx->transform.active_texture].enabled_1d;
+    case GL_TEXTURE_2D:    return &ctx->texture.unit[ctx->transform.active_texture].enabled_2d;
+    case GL_TEXTURE_GEN_S: return &ctx->texture.unit[ctx->transform.active_texture].gen_on[0];
+    case GL_TEXTURE_GEN_T: return &ctx->texture.unit[ctx->transform.active_texture].gen_on[1];
+    case GL_TEXTURE_GEN_R: return &ctx->texture.unit[ctx->transform.active_texture].gen_on[2];
+    case GL_TEXTURE_GEN_Q: return &ctx->texture.unit[ctx->transform.active_texture].gen_on[3];
     default:            return NULL;
     }
 }

@@ -124,6 +124,17 @@ static bool fetch_state(const struct gl_context *ctx, GLenum pname, struct state
     case GL_MAX_CLIENT_ATTRIB_STACK_DEPTH: put_int(s, MYGL_MAX_CLIENT_ATTRIB_STACK_DEPTH); return true;
     case GL_MAX_NAME_STACK_DEPTH:    put_int(s, MYGL_MAX_NAME_STACK_DEPTH); return true;
 
+    /* Texturing (texture/texture.h) */
+    case GL_ACTIVE_TEXTURE:        put_int(s, GL_TEXTURE0 + t->active_texture); return true;
+    case GL_CLIENT_ACTIVE_TEXTURE: put_int(s, GL_TEXTURE0 + ctx->texture.client_active); return true;
+    case GL_TEXTURE_BINDING_1D:    put_int(s, (GLint)ctx->texture.unit[t->active_texture].bound_1d->name); return true;
+    case GL_TEXTURE_BINDING_2D:    put_int(s, (GLint)ctx->texture.unit[t->active_texture].bound_2d->name); return true;
+    case GL_TEXTURE_1D:            put_int(s, ctx->texture.unit[t->active_texture].enabled_1d); return true;
+    case GL_TEXTURE_2D:            put_int(s, ctx->texture.unit[t->active_texture].enabled_2d); return true;
+    case GL_TEXTURE_GEN_S: case GL_TEXTURE_GEN_T: case GL_TEXTURE_GEN_R: case GL_TEXTURE_GEN_Q:
+        put_int(s, ctx->texture.unit[t->active_texture].gen_on[pname - GL_TEXTURE_GEN_S]); return true;
+    case GL_MAX_TEXTURE_LOD_BIAS:  { const GLfloat b = 16.0f; put_floats(s, KIND_FLOAT, 1, &b); return true; }
+
     /* Pixel store */
     case GL_PACK_ALIGNMENT:     put_int(s, ctx->pack.alignment); return true;
     case GL_PACK_ROW_LENGTH:    put_int(s, ctx->pack.row_length); return true;

@@ -45,6 +45,7 @@ void vertex_stage_prepare(struct gl_context *ctx)
     update_mvp(ctx);
     update_viewport(ctx, &ctx->draw.vp);
     ctx->draw.vary_mask = VARYMASK_COLOR0;
+    ctx->draw.vary_mask |= texture_vertex_units(ctx) * VARYMASK_TEX0;   /* texture units' coordinates */
     ctx->draw.two_sided = false;
 }
 
@@ -79,4 +80,8 @@ void vertex_stage_run(struct gl_context *ctx, struct vertex *verts, int count)
         if (v->clipmask == 0)
             draw_window_position(vp, v);
     }
+    /* Texture coordinates: texgen and the texture matrix (texture/texgen.c). */
+    const unsigned tex_units = ctx->draw.vary_mask / VARYMASK_TEX0;
+    if (tex_units)
+        texture_vertex_run(ctx, tex_units, verts, count);
 }
