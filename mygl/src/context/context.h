@@ -12,10 +12,13 @@
 #include <stdint.h>
 
 #include "config.h"
+#include "context/pixel_store.h"
 #include "state/matrix.h"
 #include "framebuffer/framebuffer.h"
 #include "vertex/vertex.h"
 #include "vertex/draw.h"
+#include "vertex/arrays.h"
+#include "feedback/feedback.h"
 #include "rasterize/span.h"
 #include "texture/texture.h"
 
@@ -68,18 +71,6 @@ struct clear_state {
     GLdouble depth;
 };
 
-/* glPixelStore state. */
-struct pixel_store {
-    GLint alignment;
-    GLint row_length;
-    GLint skip_pixels;
-    GLint skip_rows;
-    GLint image_height;
-    GLint skip_images;
-    GLboolean swap_bytes;
-    GLboolean lsb_first;
-};
-
 /* What the OSMesa API bound the context to. */
 struct osmesa_binding {
     GLenum format;                 /* OSMESA_RGBA, ... as created */
@@ -107,6 +98,9 @@ struct gl_context {
     struct pixel_store pack, unpack;
     struct current_attribs current;   /* glColor, glNormal, glTexCoord... */
     struct immediate immediate;       /* glBegin/glEnd vertices waiting to be drawn */
+    struct client_arrays arrays;      /* vertex arrays (client state) */
+    struct client_attrib_stack client_attrib;
+    struct feedback_state feedback;   /* glRenderMode, feedback and selection */
     struct draw_state draw;           /* derived per draw */
     struct span *span;                /* scratch: the fragments being shaded */
     struct texture_state texture;     /* texture objects, units, environments, texgen (texture/) */
