@@ -169,7 +169,6 @@ static bool fetch_state(const struct gl_context *ctx, GLenum pname, struct state
 
     /* Texturing (texture/texture.h) */
     case GL_ACTIVE_TEXTURE:        put_int(s, GL_TEXTURE0 + t->active_texture); return true;
-    case GL_CLIENT_ACTIVE_TEXTURE: put_int(s, GL_TEXTURE0 + ctx->texture.client_active); return true;
     case GL_TEXTURE_BINDING_1D:    put_int(s, (GLint)ctx->texture.unit[t->active_texture].bound_1d->name); return true;
     case GL_TEXTURE_BINDING_2D:    put_int(s, (GLint)ctx->texture.unit[t->active_texture].bound_2d->name); return true;
     case GL_TEXTURE_1D:            put_int(s, ctx->texture.unit[t->active_texture].enabled_1d); return true;

@@ -81,7 +81,6 @@ struct texture_names {
 };
 
 struct texture_state {
-    int client_active;                 /* glClientActiveTexture */
     struct texture_unit unit[MYGL_MAX_TEXTURE_UNITS];
     struct texture_object default_1d, default_2d;   /* name 0 */
     struct texture_object proxy_1d, proxy_2d;

@@ -1,7 +1,7 @@
 /*
  * texture_object.c — texture objects and units: glGenTextures, glBindTexture, glDeleteTextures,
- * glIsTexture, glPrioritizeTextures, glAreTexturesResident, glActiveTexture, glClientActiveTexture,
- * and the completeness rule that decides whether an enabled unit textures at all.
+ * glIsTexture, glPrioritizeTextures, glAreTexturesResident, glActiveTexture (glClientActiveTexture
+ * lives with the vertex arrays), and the completeness rule that decides whether an enabled unit textures at all.
  *
  * Names behave like Mesa's hash table: glGenTextures hands out names above the largest one ever
  * used, an unused name becomes an object when first bound, and an object remembers the target of
@@ -347,15 +347,4 @@ GLAPI void GLAPIENTRY glActiveTexture(GLenum texture)
         return;
     FLUSH_VERTICES(ctx);
     ctx->transform.active_texture = (int)k;
-}
-
-GLAPI void GLAPIENTRY glClientActiveTexture(GLenum texture)
-{
-    GET_CONTEXT(ctx);
-    const GLuint k = texture - GL_TEXTURE0;
-    if (k >= MYGL_MAX_TEXTURE_UNITS) {
-        gl_error(ctx, GL_INVALID_ENUM);
-        return;
-    }
-    ctx->texture.client_active = (int)k;
 }
