@@ -7,6 +7,7 @@
 #include "texture/texture_format.h"
 #include "texture/texture.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -76,7 +77,7 @@ GLenum texture_base_of_internal(GLint internal)
     return e ? e->base : 0;
 }
 
-bool texture_choose_format(GLint internal, GLenum type, struct texture_format *f)
+bool texture_choose_format(GLint internal, GLenum format, GLenum type, struct texture_format *f)
 {
     const struct format_entry *e = find(internal);
     if (!e)
@@ -84,11 +85,13 @@ bool texture_choose_format(GLint internal, GLenum type, struct texture_format *f
     f->base = e->base;
     const int bits[6] = { e->r, e->g, e->b, e->a, e->l, e->i };
     memcpy(f->bits, bits, sizeof(bits));
-    /* st_choose_format first looks for a memcpy-able format matching an unsized internal format and
-     * an unsigned type: GL_RGBA and GL_LUMINANCE with unsigned shorts become 16-bit (probe p5d_us);
-     * GL_ALPHA and GL_LUMINANCE_ALPHA are assumed to follow the same rule (A16, L16A16 exist).
+    /* st_choose_format first looks for a format memcpy-able from the client data when the internal
+     * format is unsized and the type unsigned: GL_RGBA and GL_LUMINANCE with unsigned-short data *of
+     * the same format* become 16-bit (probe p5d_us; measured: GL_LUMINANCE with GL_LUMINANCE_ALPHA or
+     * GL_BGRA ushort data, and GL_ALPHA with GL_LUMINANCE_ALPHA data, stay 8-bit).  GL_ALPHA and
+     * GL_LUMINANCE_ALPHA with their own ushort data are assumed to follow the rule (A16, L16A16).
      * GL_RGB, 3, 4 and the sized formats do not change. */
-    if (type == GL_UNSIGNED_SHORT &&
+    if (type == GL_UNSIGNED_SHORT && (GLenum)internal == format &&
         (internal == GL_RGBA || internal == GL_LUMINANCE || internal == GL_ALPHA || internal == GL_LUMINANCE_ALPHA)) {
         for (int c = 0; c < 6; c++)
             if (f->bits[c])
@@ -178,7 +181,40 @@ static int bits_of_max(uint32_t max)
     return b;
 }
 
-void texture_store_row(struct texture_image *img, int x, int y, int count, const uint32_t *rgba, int src_bits)
+/* _mesa_float_to_unorm: clamp, round to nearest even. */
+static uint32_t float_to_unorm(float f, int bits)
+{
+    if (f < 0.0f)
+        return 0;
+    if (f > 1.0f)
+        return max_of(bits);
+    if (f != f)
+        return 0;
+    return (uint32_t)lrintf(f * (float)max_of(bits));
+}
+
+/* One client component to `bits` stored bits, through the intermediate Mesa's _mesa_format_convert
+ * picks (measured with glGetTexImage and sampling, probe fmt.c):
+ *   8 and 16 bits (array formats): straight from the client value (integer rules, or float RNE);
+ *   fewer than 8 bits (packed formats): first to an 8-bit intermediate, then (v*max + 127)/255;
+ *   10 and 12 bits (packed formats): through float, x / max_src, then RNE(f * max);
+ *   but GL_RGBA unsigned-byte or float data ("direct") converts straight to the stored depth
+ *   (integer rules, or float RNE), with no intermediate: measured for RGB10_A2 from RGBA bytes and
+ *   RGB5 from RGBA floats. */
+static uint32_t quantise(uint32_t v, int src_bits, const float *f, int bits, bool direct)
+{
+    if (direct || bits == 8 || bits == 16)
+        return f ? float_to_unorm(*f, bits) : texture_unorm_to_unorm(v, src_bits, bits);
+    if (bits < 8) {
+        const uint32_t v8 = f ? float_to_unorm(*f, 8) : texture_unorm_to_unorm(v, src_bits, 8);
+        return texture_unorm_to_unorm(v8, 8, bits);
+    }
+    const float x = f ? *f : (float)v / (src_bits == 8 ? 255.0f : 65535.0f);
+    return float_to_unorm(x, bits);
+}
+
+void texture_store_row(struct texture_image *img, int x, int y, int count, const uint32_t *rgba, int src_bits,
+                       const float *rgba_float, bool direct)
 {
     int cb[4];
     for (int c = 0; c < 4; c++)
@@ -199,7 +235,8 @@ void texture_store_row(struct texture_image *img, int x, int y, int count, const
         for (int c = 0; c < 4; c++) {
             if (constant[c])
                 continue;
-            const uint32_t q = texture_unorm_to_unorm(rgba[4 * i + from[c]], src_bits, cb[c]);
+            const int k4 = 4 * i + from[c];
+            const uint32_t q = quantise(rgba ? rgba[k4] : 0, src_bits, rgba_float ? &rgba_float[k4] : NULL, cb[c], direct);
             img->raw[k + c] = (uint16_t)q;
             if (img->texels8)
                 img->texels8[k + c] = (uint8_t)texture_unorm_to_unorm(q, cb[c], 8);

@@ -28,34 +28,40 @@ static bool level_size_ok(int level, int size, int border)
     return inner >= 0 && inner <= (MYGL_MAX_TEXTURE_SIZE >> level);
 }
 
-/* Convert a client image into level storage, rows from y0. */
+/* Convert a client image into level storage, rows from y0.  Unsigned bytes and shorts keep their
+ * integer values (Mesa's integer conversions); every other type goes through float. */
 static void store_client_rows(struct texture_image *img, const struct pixel_unpack *u, int x0, int y0,
                               int skip_x, int skip_y, int count_x, int count_y)
 {
-    const bool via16 = img->wide && u->type != GL_UNSIGNED_BYTE;
-    uint32_t *row = malloc((size_t)u->width * 4 * sizeof(uint32_t));
-    void *tmp = malloc((size_t)u->width * 4 * (via16 ? 2 : 1));
-    if (!row || !tmp) {
-        free(row);
-        free(tmp);
-        return;
-    }
-    for (int j = 0; j < count_y; j++) {
-        if (via16) {
-            const GLushort *p = tmp;
-            pixel_unpack_row_rgba16(u, skip_y + j, tmp);
-            for (int i = 0; i < 4 * u->width; i++)
-                row[i] = p[i];
-        } else {
-            const GLubyte *p = tmp;
-            pixel_unpack_row_rgba8(u, skip_y + j, tmp);
-            for (int i = 0; i < 4 * u->width; i++)
-                row[i] = p[i];
+    const int kind = u->type == GL_UNSIGNED_BYTE ? 8 : u->type == GL_UNSIGNED_SHORT ? 16 : 0;
+    const bool direct = u->format == GL_RGBA && kind != 16;   /* Mesa packs RGBA ubyte/float rows directly */
+    const size_t n = (size_t)u->width * 4;
+    uint32_t *row = malloc(n * sizeof(uint32_t));
+    float *frow = malloc(n * sizeof(float));
+    GLushort *tmp16 = malloc(n * sizeof(GLushort));
+    GLubyte *tmp8 = malloc(n);
+    if (row && frow && tmp16 && tmp8) {
+        for (int j = 0; j < count_y; j++) {
+            if (kind == 8) {
+                pixel_unpack_row_rgba8(u, skip_y + j, tmp8);
+                for (size_t i = 0; i < n; i++)
+                    row[i] = tmp8[i];
+                texture_store_row(img, x0, y0 + j, count_x, row + 4 * skip_x, 8, NULL, direct);
+            } else if (kind == 16) {
+                pixel_unpack_row_rgba16(u, skip_y + j, tmp16);
+                for (size_t i = 0; i < n; i++)
+                    row[i] = tmp16[i];
+                texture_store_row(img, x0, y0 + j, count_x, row + 4 * skip_x, 16, NULL, direct);
+            } else {
+                pixel_unpack_row_rgba(u, skip_y + j, frow);
+                texture_store_row(img, x0, y0 + j, count_x, NULL, 0, frow + 4 * skip_x, direct);
+            }
         }
-        texture_store_row(img, x0, y0 + j, count_x, row + 4 * skip_x, via16 ? 16 : 8);
     }
     free(row);
-    free(tmp);
+    free(frow);
+    free(tmp16);
+    free(tmp8);
 }
 
 /* Common part of glTexImage1D/2D.  dims is 1 or 2. */
@@ -74,7 +80,7 @@ static void tex_image(int dims, GLenum target, GLint level, GLint internal, GLsi
         return;
     }
     struct texture_format f;
-    if (!texture_choose_format(internal, type, &f)) {
+    if (!texture_choose_format(internal, format, type, &f)) {
         gl_error(ctx, GL_INVALID_VALUE);
         return;
     }
@@ -273,7 +279,7 @@ static void copy_tex_image(int dims, GLenum target, GLint level, GLenum internal
         return;
     }
     struct texture_format f;
-    if (!texture_choose_format((GLint)internal, GL_UNSIGNED_BYTE, &f) || internal == 1 || internal == 2 ||
+    if (!texture_choose_format((GLint)internal, GL_RGBA, GL_UNSIGNED_BYTE, &f) || internal == 1 || internal == 2 ||
         internal == 3 || internal == 4) {
         gl_error(ctx, GL_INVALID_VALUE);   /* glCopyTexImage does not take the legacy 1..4 */
         return;
@@ -301,7 +307,7 @@ static void copy_tex_image(int dims, GLenum target, GLint level, GLenum internal
     img->border = border;
     img->internal_format = (GLint)internal;
     for (int j = 0; j < h; j++)
-        texture_store_row(img, 0, j, w, rgba + (size_t)j * (size_t)w * 4, 8);
+        texture_store_row(img, 0, j, w, rgba + (size_t)j * (size_t)w * 4, 8, NULL, false);
     free(rgba);
 }
 
@@ -339,7 +345,7 @@ static void copy_tex_sub_image(int dims, GLenum target, GLint level, GLint xoffs
         return;
     }
     for (int j = 0; j < cy; j++)
-        texture_store_row(img, dx, dy + j, cx, rgba + (size_t)j * (size_t)cx * 4, 8);
+        texture_store_row(img, dx, dy + j, cx, rgba + (size_t)j * (size_t)cx * 4, 8, NULL, false);
     free(rgba);
 }
 
