@@ -78,6 +78,7 @@ struct texture_names {
     struct texture_object **objects;   /* objects[name], NULL if the name is unused */
     bool *reserved;                    /* glGenTextures handed the name out */
     GLuint capacity;
+    GLuint max_key;                    /* the largest name ever used: Mesa never hands out smaller ones */
 };
 
 struct texture_state {

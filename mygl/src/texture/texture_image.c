@@ -7,7 +7,8 @@
  * size outside [2*border, 16384 >> level + 2*border] GL_INVALID_VALUE; format/type as the pixel
  * unpacker checks them.  Proxy targets never raise size errors: a size that does not fit clears the
  * proxy level instead.  Non-power-of-two sizes are accepted (ARB_texture_non_power_of_two).
- * Borders are stripped at upload, as Mesa's state tracker does.
+ * Borders are stripped at upload, as Mesa's state tracker does: the level then is the inner image,
+ * reported with GL_TEXTURE_BORDER 0 and its inner width (measured).
  */
 #include "texture/texture.h"
 #include "texture/texture_format.h"
@@ -108,7 +109,7 @@ static void tex_image(int dims, GLenum target, GLint level, GLint internal, GLsi
         if (size_ok) {
             img->width = width - 2 * border;
             img->height = dims == 1 ? 1 : height - 2 * border;
-            img->border = border;
+            img->border = 0;   /* stripped, as for real images */
             img->internal_format = internal;
             img->base_format = f.base;
             memcpy(img->bits, f.bits, sizeof(img->bits));
@@ -131,7 +132,7 @@ static void tex_image(int dims, GLenum target, GLint level, GLint internal, GLsi
         gl_error(ctx, GL_OUT_OF_MEMORY);
         return;
     }
-    img->border = border;
+    img->border = 0;   /* Mesa strips the border and reports the inner image with border 0 (measured) */
     img->internal_format = internal;
     if (pixels && w > 0 && h > 0)
         store_client_rows(img, &u, 0, 0, border, dims == 1 ? 0 : border, w, h);
@@ -278,10 +279,13 @@ static void copy_tex_image(int dims, GLenum target, GLint level, GLenum internal
         gl_error(ctx, GL_INVALID_VALUE);
         return;
     }
+    if (internal >= 1 && internal <= 4) {
+        gl_error(ctx, GL_INVALID_ENUM);   /* glCopyTexImage does not take the legacy 1..4 (measured) */
+        return;
+    }
     struct texture_format f;
-    if (!texture_choose_format((GLint)internal, GL_RGBA, GL_UNSIGNED_BYTE, &f) || internal == 1 || internal == 2 ||
-        internal == 3 || internal == 4) {
-        gl_error(ctx, GL_INVALID_VALUE);   /* glCopyTexImage does not take the legacy 1..4 */
+    if (!texture_choose_format((GLint)internal, GL_RGBA, GL_UNSIGNED_BYTE, &f)) {
+        gl_error(ctx, GL_INVALID_VALUE);
         return;
     }
     if (border != 0 && border != 1) {
@@ -304,7 +308,7 @@ static void copy_tex_image(int dims, GLenum target, GLint level, GLenum internal
         gl_error(ctx, GL_OUT_OF_MEMORY);
         return;
     }
-    img->border = border;
+    img->border = 0;
     img->internal_format = (GLint)internal;
     for (int j = 0; j < h; j++)
         texture_store_row(img, 0, j, w, rgba + (size_t)j * (size_t)w * 4, 8, NULL, false);

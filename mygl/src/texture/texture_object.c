@@ -4,7 +4,7 @@
  * lives with the vertex arrays), and the completeness rule that decides whether an enabled unit textures at all.
  *
  * Names behave like Mesa's hash table: glGenTextures hands out names above the largest one ever
- * used, an unused name becomes an object when first bound, and an object remembers the target of
+ * used (deleted names are not reused), an unused name becomes an object when first bound, and an object remembers the target of
  * its first binding (binding it to the other target is GL_INVALID_OPERATION).
  */
 #include "texture/texture.h"
@@ -201,13 +201,9 @@ GLAPI void GLAPIENTRY glGenTextures(GLsizei n, GLuint *textures)
     if (n == 0 || !textures)
         return;
     struct texture_state *ts = &ctx->texture;
-    /* Above the largest name in use (Mesa's _mesa_HashFindFreeKeyBlock). */
-    GLuint first = 1;
-    for (GLuint i = ts->names.capacity; i-- > 1;)
-        if (ts->names.objects[i] || ts->names.reserved[i]) {
-            first = i + 1;
-            break;
-        }
+    /* Above the largest name ever used (Mesa's _mesa_HashFindFreeKeyBlock: MaxKey + 1; names are
+     * not reused after glDeleteTextures, measured). */
+    const GLuint first = ts->names.max_key + 1;
     if (!grow_names(ts, first + (GLuint)n)) {
         gl_error(ctx, GL_OUT_OF_MEMORY);
         return;
@@ -216,6 +212,7 @@ GLAPI void GLAPIENTRY glGenTextures(GLsizei n, GLuint *textures)
         ts->names.reserved[first + (GLuint)i] = true;
         textures[i] = first + (GLuint)i;
     }
+    ts->names.max_key = first + (GLuint)n - 1;
 }
 
 GLAPI void GLAPIENTRY glBindTexture(GLenum target, GLuint texture)
@@ -245,6 +242,8 @@ GLAPI void GLAPIENTRY glBindTexture(GLenum target, GLuint texture)
             object_init(t, texture, target);
             ts->names.objects[texture] = t;
             ts->names.reserved[texture] = true;
+            if (texture > ts->names.max_key)
+                ts->names.max_key = texture;
         }
         t->target = target;
     }

@@ -208,6 +208,9 @@ GLAPI void GLAPIENTRY glGetTexParameteriv(GLenum target, GLenum pname, GLint *pa
         if (pname == GL_TEXTURE_BORDER_COLOR) {   /* FLOAT_TO_INT */
             const double c = v[i] > 1.0f ? 1.0 : (v[i] < -1.0f ? -1.0 : v[i]);
             params[i] = (GLint)(2147483647.0 * c);
+        } else if (pname == GL_TEXTURE_PRIORITY) {   /* a normalised value, like a colour (measured) */
+            const double c = v[i] > 1.0f ? 1.0 : (v[i] < -1.0f ? -1.0 : v[i]);
+            params[i] = (GLint)(2147483647.0 * c);
         } else if (pname == GL_TEXTURE_MIN_LOD || pname == GL_TEXTURE_MAX_LOD || pname == GL_TEXTURE_LOD_BIAS) {
             params[i] = (GLint)lroundf(v[i]);
         } else {

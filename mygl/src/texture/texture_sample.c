@@ -77,7 +77,9 @@ void sampler_init(struct sampler *smp, const struct texture_object *t, int dims,
     smp->aos = !base->wide && simple_s && simple_t;
 
     /* §3.3: bias and LOD clamps as st_convert_sampler / lp_sampler_static_sampler_state set them. */
-    smp->bias = quantize_bias(s->lod_bias + unit_bias);
+    /* Measured: the texture's and the unit's biases are quantised each (a single quantisation of their
+     * sum differs), then added; the sum is clamped again (not measured beyond +-16). */
+    smp->bias = quantize_bias(quantize_bias(s->lod_bias) + quantize_bias(unit_bias));
     float min_lod = s->min_lod > 0.0f ? s->min_lod : 0.0f;
     float max_lod = s->max_lod;
     smp->min_lod = min_lod;
