@@ -19,8 +19,11 @@
 #include "vertex/draw.h"
 #include "vertex/arrays.h"
 #include "feedback/feedback.h"
+#include "dlist/dlist.h"
 #include "rasterize/span.h"
 #include "texture/texture.h"
+#include "state/lines_points.h"
+#include "fragment/fragops_state.h"
 
 /* One matrix stack (modelview, projection, or one texture unit's). */
 struct matrix_stack {
@@ -101,16 +104,20 @@ struct gl_context {
     struct client_arrays arrays;      /* vertex arrays (client state) */
     struct client_attrib_stack client_attrib;
     struct feedback_state feedback;   /* glRenderMode, feedback and selection */
+    struct dlist_state dlist;         /* display lists */
     struct draw_state draw;           /* derived per draw */
+    struct lines_points_state lines_points; /* points, lines, polygon modes (state/lines_points.h) */
     struct span *span;                /* scratch: the fragments being shaded */
     struct texture_state texture;     /* texture objects, units, environments, texgen (texture/) */
+    struct fragops_state ops;         /* per-fragment operations and the pixel path */
 };
 
 /* The thread's current context (NULL if none). */
 struct gl_context *context_current(void);
 void context_set_current(struct gl_context *ctx);
 
-struct gl_context *context_create(void);
+/* A new context with OSMesa's defaults; display lists are shared with `share` if given. */
+struct gl_context *context_create(struct gl_context *share);
 void context_destroy(struct gl_context *ctx);
 
 /* Record an error; only the first one is kept until glGetError reads it. */

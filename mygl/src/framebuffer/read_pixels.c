@@ -4,6 +4,8 @@
  * buffer, so GL row y is buffer row height-1-y.  Pixels outside the framebuffer are left untouched.
  */
 #include "context/context.h"
+#include "pixel/pixel_path.h"
+#include "framebuffer/read_pixels.h"
 
 #include <string.h>
 
@@ -86,6 +88,23 @@ GLAPI void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei heig
         gl_error(ctx, GL_INVALID_ENUM);
         return;
     }
+    if (format == GL_DEPTH_COMPONENT || format == GL_STENCIL_INDEX) {
+        const bool is_depth = format == GL_DEPTH_COMPONENT;
+        if (type == GL_BITMAP && is_depth) {
+            gl_error(ctx, GL_INVALID_ENUM);
+            return;
+        }
+        if ((is_depth && !ctx->fb.depth && ctx->fb.color) || (!is_depth && !ctx->fb.stencil && ctx->fb.color) ||
+            type > GL_FLOAT) {
+            gl_error(ctx, GL_INVALID_OPERATION);
+            return;
+        }
+        FLUSH_VERTICES(ctx);
+        bitmap_cache_flush(ctx);
+        if (pixels && ctx->fb.color)
+            read_depth_stencil(ctx, x, y, width, height, format, type, pixels);
+        return;
+    }
     const int comps = format_components(format);
     const int size = type_size(type);
     if (comps == 0 || size == 0) {
@@ -94,6 +113,7 @@ GLAPI void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei heig
         return;
     }
     FLUSH_VERTICES(ctx);
+    bitmap_cache_flush(ctx);
     if (!pixels || !ctx->fb.color)
         return;
 

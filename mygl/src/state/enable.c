@@ -8,6 +8,12 @@ static bool *capability(struct gl_context *ctx, GLenum cap)
     case GL_DEPTH_TEST: return &ctx->fragment.depth_test;
     case GL_CULL_FACE:  return &ctx->polygon.cull_enabled;
     case GL_DITHER:     return &ctx->fragment.dither;
+    /* Points, lines and polygon rasterisation (state/lines_points.h) */
+    case GL_LINE_SMOOTH:    return &ctx->lines_points.line_smooth;
+    case GL_LINE_STIPPLE:   return &ctx->lines_points.line_stipple;
+    case GL_POINT_SMOOTH:   return &ctx->lines_points.point_smooth;
+    case GL_POINT_SPRITE:   return &ctx->lines_points.point_sprite;
+    case GL_POLYGON_SMOOTH: return &ctx->lines_points.polygon_smooth;
     /* Texturing: per active unit (texture/texture.h) */
     case GL_TEXTURE_1D:    return &ctx->texture.unit[ctx->transform.active_texture].enabled_1d;
     case GL_TEXTURE_2D:    return &ctx->texture.unit[ctx->transform.active_texture].enabled_2d;
@@ -15,6 +21,15 @@ static bool *capability(struct gl_context *ctx, GLenum cap)
     case GL_TEXTURE_GEN_T: return &ctx->texture.unit[ctx->transform.active_texture].gen_on[1];
     case GL_TEXTURE_GEN_R: return &ctx->texture.unit[ctx->transform.active_texture].gen_on[2];
     case GL_TEXTURE_GEN_Q: return &ctx->texture.unit[ctx->transform.active_texture].gen_on[3];
+    default:            break;
+    }
+    /* per-fragment operations, clip planes, polygon offset and stipple, pixel maps */
+    {
+        bool *f = fragops_capability(ctx, cap);
+        if (f)
+            return f;
+    }
+    switch (cap) {
     default:            return NULL;
     }
 }
