@@ -29,8 +29,10 @@ unsigned texture_vertex_units(struct gl_context *ctx)
 {
     unsigned units = 0;
     for (int u = 0; u < MYGL_MAX_TEXTURE_UNITS; u++) {
-        const struct texture_unit *unit = &ctx->texture.unit[u];
-        if (unit->enabled_1d || unit->enabled_2d)
+        /* Only units that texture: with an incomplete texture Mesa disables the unit, and its
+         * fixed-function vertex program does not output the coordinate (measured through feedback). */
+        int dims;
+        if (texture_unit_current(&ctx->texture.unit[u], &dims))
             units |= 1u << u;
     }
     return units;
