@@ -61,6 +61,27 @@ struct line_coef {
     float dx, dy, ooa, x1, y1;
 };
 
+/* span->eval (rasterize/span.h): a varying anywhere in the line's planes, the same arithmetic as the
+ * spans below, so that the texture stage can take its per-quad derivatives. */
+struct line_eval {
+    const struct plane *pw, *p;
+    const signed char *index;          /* slot -> plane, -1 if inactive */
+    const bool *constant;
+    const float *value;
+};
+
+static float line_eval_at(const void *data, int slot, int x, int y)
+{
+    const struct line_eval *le = data;
+    const int k = le->index[slot];
+    if (k < 0)
+        return 0.0f;
+    if (le->constant[k])
+        return le->value[k];
+    const float rw = 1.0f / plane_eval(le->pw, (float)x, (float)y);
+    return plane_eval(&le->p[k], (float)x, (float)y) * rw;
+}
+
 static void coef(struct plane *p, const struct line_coef *lc, float a1, float a2)
 {
     const float da21 = a1 - a2;
@@ -257,6 +278,9 @@ void raster_line(struct gl_context *ctx, const struct vertex *v1, const struct v
     bool constant[VARY_COUNT];
     float value[VARY_COUNT];
     struct plane p[VARY_COUNT];
+    signed char index[VARY_COUNT];
+    for (int slot = 0; slot < VARY_COUNT; slot++)
+        index[slot] = -1;
     for (unsigned mask = ctx->draw.vary_mask & ~(VARYMASK_BCOLOR0 | VARYMASK_BCOLOR1); mask; mask &= mask - 1) {
         const int group = __builtin_ctz(mask);
         const bool is_color = group == 0 || group == 1;
@@ -265,6 +289,7 @@ void raster_line(struct gl_context *ctx, const struct vertex *v1, const struct v
             const int slot = group * 4 + c;
             const int k = count++;
             dst[k] = (unsigned char)slot;
+            index[slot] = (signed char)k;
             constant[k] = flat && is_color;
             if (constant[k])
                 value[k] = provoking->vary[slot];
@@ -274,6 +299,7 @@ void raster_line(struct gl_context *ctx, const struct vertex *v1, const struct v
     }
 
     struct span *sp = ctx->span;
+    const struct line_eval le = { &pw, p, index, constant, value };
     for (int64_t yy = by0; yy <= by1; yy++) {
         int64_t lo = bx0, hi = bx1;
         for (int i = 0; i < 4 && lo <= hi; i++)
@@ -306,7 +332,11 @@ void raster_line(struct gl_context *ctx, const struct vertex *v1, const struct v
                         d[i] = plane_eval(&p[k], (float)(start + i), fy) * rw[i];
                 }
             }
+            sp->eval = line_eval_at;
+            sp->eval_data = &le;
             fragment_process_span(ctx, sp);
+            sp->eval = NULL;
+            sp->eval_data = NULL;
         }
     }
 }

@@ -9,7 +9,10 @@
  * division instead of testing pixel by pixel.
  *
  * Attributes use the unsnapped float positions of the same (possibly swapped) vertices: one plane
- * per varying, premultiplied by 1/w, divided at each pixel by the interpolated 1/w.
+ * per varying, premultiplied by 1/w, divided at each pixel by the interpolated 1/w.  Each span also
+ * carries an evaluator of these planes (span->eval, valid only while the span is being shaded) so that
+ * the texture stage can evaluate texcoords at the pixels of a fragment's 2x2 quad that the triangle
+ * does not cover (texture LOD, llvmpipe-texture-facts §3.1).
  */
 #include "rasterize/triangle.h"
 #include "context/context.h"
