@@ -57,6 +57,8 @@ void pixel_emit_run(struct gl_context *ctx, int x, int gl_y, int count, const fl
             for (int c = 0; c < 4; c++)
                 sp->attr[VARY_COLOR0 + c][i] = rgba ? rgba[(size_t)k * 4 + c] : rp->color[c];
         }
+        /* DrawPixels and Bitmap fragments are textured with the raster texcoord (texture-facts §9) */
+        texture_span_raster_coords(ctx, sp, rp->texcoord);
         fragment_process_span(ctx, sp);
     }
     ctx->fb_needs_flush = true;
@@ -310,7 +312,9 @@ GLAPI void GLAPIENTRY glCopyPixels(GLint srcx, GLint srcy, GLsizei width, GLsize
         if (type == GL_COLOR && pixel_transfer_active(ctx))
             pixel_transfer_rgba(ctx, im.rgba + (size_t)j * (size_t)w * 4, w);
     }
+    ctx->texture.copy_pixels = true;   /* glCopyPixels fragments are not textured (measured) */
     draw_image(ctx, dx, dy, &im);
+    ctx->texture.copy_pixels = false;
     free(im.rgba);
     free(im.depth);
     free(im.index);

@@ -86,6 +86,7 @@ struct texture_state {
     struct texture_object default_1d, default_2d;   /* name 0 */
     struct texture_object proxy_1d, proxy_2d;
     struct texture_names names;
+    bool copy_pixels;                  /* set by glCopyPixels while it draws: its fragments are not textured */
 };
 
 struct gl_context;
@@ -107,8 +108,12 @@ int texture_last_level(const struct texture_object *t);
 /* The object bound to `target` on the active unit (proxies included); NULL for an unknown target. */
 struct texture_object *texture_get_bound(struct gl_context *ctx, GLenum target);
 
-/* Fragment stage: apply every enabled unit to the live fragments of a span (texture_apply.c). */
+/* Pixel-path fragments (glDrawPixels, glBitmap; not glCopyPixels, measured): give the span the raster
+ * position's texture coordinates for every unit that textures (texture_apply.c). */
 struct span;
+void texture_span_raster_coords(struct gl_context *ctx, struct span *sp, const GLfloat texcoord[][4]);
+
+/* Fragment stage: apply every enabled unit to the live fragments of a span (texture_apply.c). */
 void fragment_texture(struct gl_context *ctx, struct span *sp);
 
 /* Vertex stage hooks (texgen.c): per draw, which units produce texcoords; per vertex, compute them. */

@@ -141,3 +141,20 @@ void fragment_texture(struct gl_context *ctx, struct span *sp)
         }
     }
 }
+
+void texture_span_raster_coords(struct gl_context *ctx, struct span *sp, const GLfloat texcoord[][4])
+{
+    if (ctx->texture.copy_pixels)
+        return;
+    const unsigned units = texture_vertex_units(ctx);
+    sp->vary_mask |= units * VARYMASK_TEX0;
+    for (int u = 0; u < MYGL_MAX_TEXTURE_UNITS; u++) {
+        if (!(units & (1u << u)))
+            continue;
+        for (int c = 0; c < 4; c++) {
+            float *dst = sp->attr[VARY_TEX0 + 4 * u + c];
+            for (int i = 0; i < sp->count; i++)
+                dst[i] = texcoord[u][c];
+        }
+    }
+}
