@@ -299,6 +299,61 @@ static void glu_mipmaps(void)
     }
 }
 
+/* ---- other primitives: textured lines, points, DrawPixels, CopyPixels ----------------------------- */
+static void other_primitives(void)
+{
+    static unsigned char img[32 * 32 * 4], pix[20 * 20 * 4], bm[4 * 16];
+    for (size_t i = 0; i < sizeof(img); i++) img[i] = (unsigned char)rnd();
+    for (size_t i = 0; i < sizeof(pix); i++) pix[i] = (unsigned char)rnd();
+    for (size_t i = 0; i < sizeof(bm); i++) bm[i] = (unsigned char)rnd();
+    GLuint t;
+    glGenTextures(1, &t);
+    glBindTexture(GL_TEXTURE_2D, t);
+    gluBuild2DMipmaps(GL_TEXTURE_2D, 4, 32, 32, GL_RGBA, GL_UNSIGNED_BYTE, img);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glEnable(GL_TEXTURE_2D);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    reset_state();
+    glMatrixMode(GL_PROJECTION);
+    glFrustum(-1, 1, -1, 1, 1, 10);
+    glMatrixMode(GL_MODELVIEW);
+    for (int pass = 0; pass < 2; pass++) {
+        glClear(GL_COLOR_BUFFER_BIT);
+        for (int i = 0; i < 30; i++) {
+            if (pass == 0)
+                glLineWidth((float)(1 + i % 4));
+            else
+                glPointSize((float)(1 + i % 8));
+            glBegin(pass == 0 ? GL_LINES : GL_POINTS);
+            for (int v = 0; v < 2; v++) {
+                const float w = frand(1.2f, 4), s = frand(-3, 3), tt = frand(-3, 3);
+                const float x = frand(-0.9f, 0.9f) * w, y = frand(-0.9f, 0.9f) * w;
+                glTexCoord2f(s, tt);
+                glVertex3f(x, y, -w);
+            }
+            glEnd();
+        }
+        print_image(pass == 0 ? "lines" : "points");
+    }
+    glLineWidth(1.0f);
+    glPointSize(1.0f);
+    reset_state();
+    glClear(GL_COLOR_BUFFER_BIT);
+    glTexCoord2f(0.37f, 0.61f);
+    glColor4f(0.8f, 0.5f, 0.3f, 0.9f);
+    glRasterPos2f(-0.5f, -0.5f);
+    glDrawPixels(20, 20, GL_RGBA, GL_UNSIGNED_BYTE, pix);
+    /* glBitmap is left out: after earlier textured draws OSMesa's bitmap fragments do not sample at the
+     * raster texcoord (docs/llvmpipe-measured.md, texturing residue). */
+    (void)bm;
+    glRasterPos2f(0.1f, 0.2f);
+    glCopyPixels(14, 14, 20, 20, GL_COLOR);
+    print_image("pixels");
+    glDisable(GL_TEXTURE_2D);
+    glColor4f(1, 1, 1, 1);
+    glDeleteTextures(1, &t);
+}
+
 /* ---- queries and errors ---------------------------------------------------------------------- */
 static void queries_and_errors(void)
 {
@@ -422,6 +477,8 @@ int main(void)
     texgen_feedback(GL_EYE_LINEAR, 1);
     printf("## glu\n");
     glu_mipmaps();
+    printf("## lines, points, pixels\n");
+    other_primitives();
     printf("## queries and errors\n");
     queries_and_errors();
     printf("summary texture sampling, formats, texgen, GLU mipmaps, queries, errors\n");
