@@ -74,6 +74,9 @@ struct gl_context *context_create(struct gl_context *share)
     texture_state_init(&ctx->texture);
     arrays_init(&ctx->arrays);
     feedback_init(&ctx->feedback);
+    misc_state_init(&ctx->misc);
+    buffers_init(&ctx->buffers);
+    queries_init(&ctx->queries);
     lines_points_init(&ctx->lines_points);
     ctx->osmesa.y_up = true;
     return ctx;
@@ -86,6 +89,8 @@ void context_destroy(struct gl_context *ctx)
     immediate_free(&ctx->immediate);
     texture_state_free(&ctx->texture);
     dlist_free(&ctx->dlist);
+    buffers_free(&ctx->buffers);
+    queries_free(&ctx->queries);
     framebuffer_free(&ctx->fb);
     free(ctx->osmesa.depth_copy);
     free(ctx->span);

@@ -20,6 +20,9 @@
 #include "vertex/arrays.h"
 #include "feedback/feedback.h"
 #include "dlist/dlist.h"
+#include "state/misc_state.h"
+#include "vertex/buffer_objects.h"
+#include "fragment/occlusion_query.h"
 #include "rasterize/span.h"
 #include "texture/texture.h"
 #include "state/lines_points.h"
@@ -105,6 +108,9 @@ struct gl_context {
     struct client_attrib_stack client_attrib;
     struct feedback_state feedback;   /* glRenderMode, feedback and selection */
     struct dlist_state dlist;         /* display lists */
+    struct misc_state misc;           /* hints, index, draw/read buffer, sample coverage */
+    struct buffer_state buffers;      /* buffer objects and their bindings */
+    struct query_state queries;       /* occlusion queries */
     struct draw_state draw;           /* derived per draw */
     struct lines_points_state lines_points; /* points, lines, polygon modes (state/lines_points.h) */
     struct span *span;                /* scratch: the fragments being shaded */
