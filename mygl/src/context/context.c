@@ -35,7 +35,7 @@ struct gl_context *context_create(struct gl_context *share)
     struct gl_context *ctx = calloc(1, sizeof(*ctx));
     if (!ctx)
         return NULL;
-    ctx->span = malloc(sizeof(*ctx->span));
+    ctx->span = calloc(1, sizeof(*ctx->span));   /* eval starts NULL (rasterize/span.h) */
     if (!ctx->span || !dlist_init(&ctx->dlist, share ? &share->dlist : NULL)) {
         free(ctx->span);
         free(ctx);
@@ -73,6 +73,7 @@ struct gl_context *context_create(struct gl_context *share)
     immediate_init(&ctx->immediate);
     lighting_init(&ctx->lighting);
     fog_init(&ctx->fog);
+    texture_state_init(&ctx->texture);
     arrays_init(&ctx->arrays);
     feedback_init(&ctx->feedback);
     misc_state_init(&ctx->misc);
@@ -91,6 +92,7 @@ void context_destroy(struct gl_context *ctx)
     immediate_free(&ctx->immediate);
     eval_free(&ctx->eval);
     lighting_free(&ctx->lighting);
+    texture_state_free(&ctx->texture);
     dlist_free(&ctx->dlist);
     buffers_free(&ctx->buffers);
     queries_free(&ctx->queries);

@@ -24,6 +24,7 @@
 #include "vertex/buffer_objects.h"
 #include "fragment/occlusion_query.h"
 #include "rasterize/span.h"
+#include "texture/texture.h"
 #include "state/lines_points.h"
 #include "fragment/fragops_state.h"
 #include "eval/eval.h"
@@ -118,6 +119,7 @@ struct gl_context {
     struct lighting_state lighting;   /* lights, materials, normals (state/lighting.h) */
     struct fog_state fog;             /* glFog (state/fog.h) */
     struct span *span;                /* scratch: the fragments being shaded */
+    struct texture_state texture;     /* texture objects, units, environments, texgen (texture/) */
     struct fragops_state ops;         /* per-fragment operations and the pixel path */
     struct eval_state eval;           /* evaluators (eval/eval.h) */
 };

@@ -9,6 +9,7 @@
 void fragment_process_span(struct gl_context *ctx, struct span *sp)
 {
     /* 1. texture application      (GL 1.5 §3.8) */
+    fragment_texture(ctx, sp);
     /* 2. colour sum and fog       (§3.9, §3.10) */
     fragment_color_sum_fog(ctx, sp);
     /* 2b. smooth point/line coverage, the end of the fragment shader (smooth_coverage.c) */

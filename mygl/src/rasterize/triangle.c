@@ -9,7 +9,10 @@
  * division instead of testing pixel by pixel.
  *
  * Attributes use the unsnapped float positions of the same (possibly swapped) vertices: one plane
- * per varying, premultiplied by 1/w, divided at each pixel by the interpolated 1/w.
+ * per varying, premultiplied by 1/w, divided at each pixel by the interpolated 1/w.  Each span also
+ * carries an evaluator of these planes (span->eval, valid only while the span is being shaded) so that
+ * the texture stage can evaluate texcoords at the pixels of a fragment's 2x2 quad that the triangle
+ * does not cover (texture LOD, llvmpipe-texture-facts §3.1).
  */
 #include "rasterize/triangle.h"
 #include "context/context.h"
@@ -82,7 +85,22 @@ struct tri_shader {
     bool constant[VARY_COUNT];         /* flat: value fixed */
     float value[VARY_COUNT];           /* the flat value */
     struct plane p[VARY_COUNT];
+    signed char index[VARY_COUNT];     /* slot -> k, -1 if the slot is not active */
 };
+
+/* span->eval: a varying at any pixel, the same arithmetic as shade_run (for texture LOD). */
+static float tri_eval(const void *data, int slot, int x, int y)
+{
+    const struct tri_shader *ts = data;
+    const int k = ts->index[slot];
+    if (k < 0)
+        return 0.0f;
+    if (ts->constant[k])
+        return ts->value[k];
+    const float fx = (float)x, fy = (float)y;
+    const float rw = 1.0f / plane_eval(&ts->w, fx, fy);
+    return plane_eval(&ts->p[k], fx, fy) * rw;
+}
 
 static void shade_run(struct gl_context *ctx, const struct tri_shader *ts, bool front, int y, int x0, int x1)
 {
@@ -96,6 +114,8 @@ static void shade_run(struct gl_context *ctx, const struct tri_shader *ts, bool 
         sp->front_facing = front;
         sp->stipple = ctx->ops.poly_stipple && !ctx->ops.raster_non_polygon;
         sp->vary_mask = ctx->draw.vary_mask;
+        sp->eval = tri_eval;
+        sp->eval_data = ts;
         float rw[SPAN_MAX];
         for (int i = 0; i < n; i++) {
             const float fx = (float)(start + i);
@@ -118,6 +138,8 @@ static void shade_run(struct gl_context *ctx, const struct tri_shader *ts, bool 
             }
         }
         fragment_process_span(ctx, sp);
+        sp->eval = NULL;   /* the evaluator points into this triangle's setup: never let it outlive it */
+        sp->eval_data = NULL;
     }
 }
 
@@ -216,6 +238,8 @@ void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const stru
     const bool flat = ctx->polygon.shade_model == GL_FLAT;
     const int color_offset = (ctx->draw.two_sided && !front) ? VARY_BCOLOR0 - VARY_COLOR0 : 0;
     ts.count = 0;
+    for (int slot = 0; slot < VARY_COUNT; slot++)
+        ts.index[slot] = -1;
     for (unsigned mask = ctx->draw.vary_mask & ~(VARYMASK_BCOLOR0 | VARYMASK_BCOLOR1); mask; mask &= mask - 1) {
         const int group = __builtin_ctz(mask);
         const bool is_color = group == 0 || group == 1;
@@ -225,6 +249,7 @@ void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const stru
             const int src = is_color ? slot + color_offset : slot;
             const int k = ts.count++;
             ts.dst[k] = (unsigned char)slot;
+            ts.index[slot] = (signed char)k;
             /* Flat colours, and varyings that are a uniform for the draw (draw.h), are constant. */
             ts.constant[k] = (flat && is_color) || (ctx->draw.uniform_vary_mask & (1u << group));
             if (ts.constant[k]) {

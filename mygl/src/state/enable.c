@@ -14,6 +14,13 @@ static bool *capability(struct gl_context *ctx, GLenum cap)
     case GL_POINT_SMOOTH:   return &ctx->lines_points.point_smooth;
     case GL_POINT_SPRITE:   return &ctx->lines_points.point_sprite;
     case GL_POLYGON_SMOOTH: return &ctx->lines_points.polygon_smooth;
+    /* Texturing: per active unit (texture/texture.h) */
+    case GL_TEXTURE_1D:    return &ctx->texture.unit[ctx->transform.active_texture].enabled_1d;
+    case GL_TEXTURE_2D:    return &ctx->texture.unit[ctx->transform.active_texture].enabled_2d;
+    case GL_TEXTURE_GEN_S: return &ctx->texture.unit[ctx->transform.active_texture].gen_on[0];
+    case GL_TEXTURE_GEN_T: return &ctx->texture.unit[ctx->transform.active_texture].gen_on[1];
+    case GL_TEXTURE_GEN_R: return &ctx->texture.unit[ctx->transform.active_texture].gen_on[2];
+    case GL_TEXTURE_GEN_Q: return &ctx->texture.unit[ctx->transform.active_texture].gen_on[3];
     default:            break;
     }
     /* per-fragment operations, clip planes, polygon offset and stipple, pixel maps */

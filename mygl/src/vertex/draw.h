@@ -29,6 +29,8 @@ struct draw_state {
      * shader, so llvmpipe does not interpolate them (measured: a constant glColor under perspective
      * is exact, not plane(c/w)*w). */
     unsigned uniform_vary_mask;
+    unsigned tex_units;        /* texture units whose coordinates the vertex stage computes (bit u) */
+    bool feedback_tex0;        /* GL_FEEDBACK with unit 0 off: its raw coordinate is passed through */
     int smooth_kind;           /* SMOOTH_NONE/POINT/LINE: which coverage VARY_AA feeds (draw_pipe.h) */
 };
 

@@ -50,10 +50,13 @@ void vertex_stage_prepare(struct gl_context *ctx)
     polygon_stipple_validate(ctx);                /* llvmpipe's stipple upload (fragment-ops area) */
     bitmap_cache_flush(ctx);                      /* st's bitmap cache draws before anything else */
     ctx->draw.vary_mask = VARYMASK_COLOR0;
+    ctx->draw.tex_units = texture_vertex_units(ctx);                  /* texturing units' coordinates */
+    ctx->draw.vary_mask |= ctx->draw.tex_units * VARYMASK_TEX0;
     /* In GL_FEEDBACK mode Mesa's fixed-function vertex program outputs texture coordinate 0 even with
      * texturing off (untransformed, llvmpipe-texture-facts §7), so clipping interpolates it (measured
      * with evaluated texture coordinates: docs/llvmpipe-measured.md, "Evaluators"). */
-    if (ctx->feedback.render_mode == GL_FEEDBACK)
+    ctx->draw.feedback_tex0 = ctx->feedback.render_mode == GL_FEEDBACK && !(ctx->draw.tex_units & 1u);
+    if (ctx->draw.feedback_tex0)
         ctx->draw.vary_mask |= VARYMASK_TEX0;
     ctx->draw.two_sided = false;
     /* Lighting and fog (state/lighting.h, state/fog.h). */
@@ -116,10 +119,13 @@ void vertex_stage_run(struct gl_context *ctx, struct vertex *verts, int count)
                 v->vary[VARY_COLOR0 + k] = clamp01(v->color[k]);
         if (ctx->fog.enabled)
             fog_vertex(ctx, v, have_eye_z, eye_z);
-        if (ctx->draw.vary_mask & VARYMASK_TEX0)   /* feedback: the untransformed coordinate (see above) */
+        if (ctx->draw.feedback_tex0)   /* feedback: the untransformed coordinate (see above) */
             for (int k = 0; k < 4; k++)
                 v->vary[VARY_TEX0 + k] = v->texcoord[0][k];
         if (v->clipmask == 0)
             draw_window_position(vp, v);
     }
+    /* Texture coordinates: texgen and the texture matrix (texture/texgen.c). */
+    if (ctx->draw.tex_units)
+        texture_vertex_run(ctx, ctx->draw.tex_units, verts, count);
 }
