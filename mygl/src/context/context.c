@@ -1,5 +1,6 @@
 /* context.c — creating a context with OSMesa's default state, and destroying it. */
 #include "context/context.h"
+#include "rasterize/span_kernels.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -35,7 +36,8 @@ struct gl_context *context_create(struct gl_context *share)
     struct gl_context *ctx = calloc(1, sizeof(*ctx));
     if (!ctx)
         return NULL;
-    ctx->span = malloc(sizeof(*ctx->span));
+    ctx->span = calloc(1, sizeof(*ctx->span));
+    span_kernels_init();
     if (!ctx->span || !dlist_init(&ctx->dlist, share ? &share->dlist : NULL)) {
         free(ctx->span);
         free(ctx);

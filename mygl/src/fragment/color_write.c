@@ -11,6 +11,7 @@
  */
 #include "fragment/fragment.h"
 #include "context/context.h"
+#include "rasterize/span_kernels.h"
 
 static inline int mulnorm(int a, int b)
 {
@@ -106,13 +107,19 @@ void fragment_write_color(struct gl_context *ctx, struct span *sp)
         const float v = o->blend_color[ch];
         k[ch] = float_to_unorm8(v > 0.0f ? v : 0.0f);
     }
+    /* src8 of every fragment, in one pass (span_kernels.c) */
+    uint8_t src8[SPAN_MAX * 4];
+    SPAN_KERNEL(span_to_rgba8)(c[0], c[1], c[2], c[3], sp->count, src8);
+    if (all && !logic && !blend) {
+        SPAN_KERNEL(span_store_rgba8)(src8, sp->live, sp->count, row);
+        return;
+    }
     for (int i = 0; i < sp->count; i++) {
         if (!sp->live[i])
             continue;
         unsigned char *dst = row + (size_t)i * 4;
-        unsigned char s[4], r[4];
-        for (int ch = 0; ch < 4; ch++)
-            s[ch] = float_to_unorm8(c[ch][i]);
+        const unsigned char *s = src8 + (size_t)i * 4;
+        unsigned char r[4];
         if (logic) {
             for (int ch = 0; ch < 4; ch++)
                 r[ch] = (unsigned char)logic_op(o->logic_op, s[ch], dst[ch]);

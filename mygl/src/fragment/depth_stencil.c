@@ -10,6 +10,7 @@
  */
 #include "fragment/fragment.h"
 #include "context/context.h"
+#include "rasterize/span_kernels.h"
 
 #include <string.h>
 
@@ -72,6 +73,12 @@ void fragment_depth_stencil(struct gl_context *ctx, struct span *sp)
     const bool zwrite = ctx->fragment.depth_mask;
     const GLenum zfunc = ctx->fragment.depth_func;
     const bool z16 = fb->depth_bits == 16;
+
+    if (!stencil_on) {
+        /* depth alone: one loop per function and format (span_kernels.c) */
+        SPAN_KERNEL(span_depth_test)(zfunc - GL_NEVER, z16, zwrite, sp->z, zrow, sp->live, sp->count);
+        return;
+    }
 
     const struct stencil_face *sf = &ctx->ops.stencil[sp->front_facing ? 0 : 1];
     const unsigned ref = fragment_stencil_ref(sf);

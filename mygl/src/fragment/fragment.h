@@ -14,6 +14,12 @@ struct gl_context;
 /* Shade, test and write the live fragments of a span. */
 void fragment_process_span(struct gl_context *ctx, struct span *sp);
 
+/* Early depth (fragment.c): whether no stage before the depth test can discard, and the scissor,
+ * stencil and depth tests run ahead of the varyings; returns whether any fragment is still live
+ * (if so, fragment_process_span() on this span skips those tests). */
+bool fragment_early_depth_ok(const struct gl_context *ctx);
+bool fragment_early_tests(struct gl_context *ctx, struct span *sp);
+
 /* Stages (each ignores fragments whose live flag is 0). */
 void fragment_smooth_coverage(struct gl_context *ctx, struct span *sp); /* smooth_coverage.c */
 void fragment_scissor(struct gl_context *ctx, struct span *sp);         /* scissor_alpha.c */

@@ -18,6 +18,8 @@ struct span {
     bool front_facing;           /* for two-sided stencil and lighting */
     bool stipple;                /* polygon stipple applies (a polygon with GL_POLYGON_STIPPLE on) */
     unsigned vary_mask;          /* VARYMASK_* bits of the slots present */
+    bool early_tested;           /* scissor, stencil and depth already applied (fragment_early_tests);
+                                    fragment_process_span() clears it */
     uint8_t live[SPAN_MAX];      /* 1 while the fragment survives */
     float z[SPAN_MAX];           /* window depth in [0, 1] */
     float attr[VARY_COUNT][SPAN_MAX];

@@ -15,9 +15,11 @@
 #include "context/context.h"
 #include "fragment/fragment.h"
 #include "rasterize/polygon_offset.h"
+#include "rasterize/span_kernels.h"
 
 #include <math.h>
 #include <stdint.h>
+#include <string.h>
 
 struct edge {
     int64_t c, dcdx, dcdy;   /* dcdx and dcdy already scaled by 256 */
@@ -84,10 +86,20 @@ struct tri_shader {
     struct plane p[VARY_COUNT];
 };
 
+/* Fill a span of the triangle and hand it to the fragment stage.  Steps (one row, up to SPAN_MAX):
+ *   1. z (with the setup-path polygon offset) and live for every fragment;
+ *   2. early tests: when fragment_early_depth_ok(ctx) (nothing before the depth test can discard),
+ *      the scissor, stencil and depth tests run here, before the varyings exist, and a span with no
+ *      live fragment left ends (llvmpipe's early depth; the surviving set and the buffers' contents
+ *      are the same as in spec order since none of these tests reads a varying);
+ *   3. 1/w and the active varyings (only the slots of ctx->draw.vary_mask), perspective-divided;
+ *   4. fragment_process_span() for the remaining stages.
+ * The per-pixel loops are span_kernels.h's (scalar reference or SIMD, identical bits). */
 static void shade_run(struct gl_context *ctx, const struct tri_shader *ts, bool front, int y, int x0, int x1)
 {
     struct span *sp = ctx->span;
     const float fy = (float)y;
+    const bool early = fragment_early_depth_ok(ctx);
     for (int start = x0; start <= x1; start += SPAN_MAX) {
         const int n = (x1 - start + 1) < SPAN_MAX ? (x1 - start + 1) : SPAN_MAX;
         sp->x = start;
@@ -96,16 +108,12 @@ static void shade_run(struct gl_context *ctx, const struct tri_shader *ts, bool 
         sp->front_facing = front;
         sp->stipple = ctx->ops.poly_stipple && !ctx->ops.raster_non_polygon;
         sp->vary_mask = ctx->draw.vary_mask;
+        SPAN_KERNEL(span_eval_z)(ts->z.a0, ts->z.dadx, ts->z.dady, fy, start, n, ts->offset, ts->off, sp->z);
+        memset(sp->live, 1, (size_t)n);
+        if (early && !fragment_early_tests(ctx, sp))
+            continue;
         float rw[SPAN_MAX];
-        for (int i = 0; i < n; i++) {
-            const float fx = (float)(start + i);
-            float z = plane_eval(&ts->z, fx, fy);
-            if (ts->offset)
-                z = z + ts->off;
-            sp->z[i] = z > 0.0f ? (z < 1.0f ? z : 1.0f) : 0.0f;
-            rw[i] = 1.0f / plane_eval(&ts->w, fx, fy);
-            sp->live[i] = 1;
-        }
+        SPAN_KERNEL(span_eval_rw)(ts->w.a0, ts->w.dadx, ts->w.dady, fy, start, n, rw);
         for (int k = 0; k < ts->count; k++) {
             float *dst = sp->attr[ts->dst[k]];
             if (ts->constant[k]) {
@@ -113,8 +121,7 @@ static void shade_run(struct gl_context *ctx, const struct tri_shader *ts, bool 
                     dst[i] = ts->value[k];
             } else {
                 const struct plane *p = &ts->p[k];
-                for (int i = 0; i < n; i++)
-                    dst[i] = plane_eval(p, (float)(start + i), fy) * rw[i];
+                SPAN_KERNEL(span_eval_attr)(p->a0, p->dadx, p->dady, fy, start, n, rw, dst);
             }
         }
         fragment_process_span(ctx, sp);

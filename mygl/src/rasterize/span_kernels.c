@@ -1,0 +1,159 @@
+/*
+ * span_kernels.c — the scalar reference versions of the per-pixel loops (span_kernels.h); span_simd.c
+ * holds the SSE2 versions.
+ *
+ * Exactness: every SSE2 lane performs the scalar expression's IEEE operations in the same order:
+ *   plane:   dady*fy + (dadx*fx + a0)   (mulps, addps, addps; dady*fy is the same product in every lane)
+ *   1/w:     divps (never rcpps)
+ *   clamp01: v > 0 ? (v < 1 ? v : 1) : 0 == minps(maxps(v, 0), 1): maxps(v, 0) returns its second operand
+ *            (+0) when v is NaN, -0 or negative, as the scalar select does;
+ *   unorm8:  minps(c, 1) is c < 1 ? c : 1 (NaN -> 1, as the scalar); cvtps2dq rounds to nearest even
+ *            like lrintf; values not > 0 become <= 0 (or INT_MIN for -inf), which the saturating packs
+ *            turn into 0, the scalar's `!(t > 0) -> 0`;
+ *   Z24:     cvtps2dq(z * 16777215) (z is in [0, 1]: every span producer clamps it);
+ *   Z16:     the float bits of z * (65535/65536) + 128, masked to 16 bits.
+ * Depth values compare as unsigned (sign-flipped signed compares).
+ */
+#include "rasterize/span_kernels.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#if defined(__x86_64__) || defined(__SSE2__)
+#define HAVE_SSE2 1
+bool span_simd_enabled = true;
+#else
+bool span_simd_enabled = false;
+#endif
+
+void span_kernels_init(void)
+{
+#ifdef HAVE_SSE2
+    const char *e = getenv("MYGL_SIMD");
+    span_simd_enabled = !(e && e[0] == '0' && e[1] == '\0');
+#endif
+}
+
+static inline float plane_at(float a0, float dadx, float dyterm, float fx)
+{
+    return dyterm + (dadx * fx + a0);
+}
+
+/* ---- scalar reference ------------------------------------------------------------------------- */
+
+void span_eval_z_scalar(float a0, float dadx, float dady, float fy, int x0, int n, bool offset, float off, float *z)
+{
+    const float dy = dady * fy;
+    for (int i = 0; i < n; i++) {
+        float v = plane_at(a0, dadx, dy, (float)(x0 + i));
+        if (offset)
+            v = v + off;
+        z[i] = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
+    }
+}
+
+void span_eval_rw_scalar(float a0, float dadx, float dady, float fy, int x0, int n, float *rw)
+{
+    const float dy = dady * fy;
+    for (int i = 0; i < n; i++)
+        rw[i] = 1.0f / plane_at(a0, dadx, dy, (float)(x0 + i));
+}
+
+void span_eval_attr_scalar(float a0, float dadx, float dady, float fy, int x0, int n, const float *rw, float *dst)
+{
+    const float dy = dady * fy;
+    for (int i = 0; i < n; i++)
+        dst[i] = plane_at(a0, dadx, dy, (float)(x0 + i)) * rw[i];
+}
+
+static inline uint32_t z_value(bool z16, float z)
+{
+    if (z16) {
+        const float t = z * (65535.0f / 65536.0f) + 128.0f;
+        uint32_t bits;
+        memcpy(&bits, &t, sizeof(bits));
+        return bits & 0xffffu;
+    }
+    return (uint32_t)__builtin_lrintf(z * 16777215.0f);
+}
+
+/* One loop per depth function (the switch is outside the loop). */
+#define DEPTH_LOOP(OP)                                                                              \
+    for (int i = 0; i < n; i++) {                                                                   \
+        if (!live[i])                                                                               \
+            continue;                                                                               \
+        const uint32_t v = z_value(z16, z[i]);                                                      \
+        if (!(v OP zrow[i])) {                                                                      \
+            live[i] = 0;                                                                            \
+            continue;                                                                               \
+        }                                                                                           \
+        if (zwrite)                                                                                 \
+            zrow[i] = v;                                                                            \
+        left++;                                                                                     \
+    }
+
+int span_depth_test_scalar(unsigned func, bool z16, bool zwrite, const float *z, uint32_t *zrow, uint8_t *live, int n)
+{
+    int left = 0;
+    switch (func & 7u) {
+    case 0: /* GL_NEVER */
+        memset(live, 0, (size_t)n);
+        return 0;
+    case 1: DEPTH_LOOP(<) break;
+    case 2: DEPTH_LOOP(==) break;
+    case 3: DEPTH_LOOP(<=) break;
+    case 4: DEPTH_LOOP(>) break;
+    case 5: DEPTH_LOOP(!=) break;
+    case 6: DEPTH_LOOP(>=) break;
+    default: /* GL_ALWAYS */
+        for (int i = 0; i < n; i++) {
+            if (!live[i])
+                continue;
+            if (zwrite)
+                zrow[i] = z_value(z16, z[i]);
+            left++;
+        }
+        break;
+    }
+    return left;
+}
+
+static inline uint8_t unorm8(float c)
+{
+    const float t = (c < 1.0f ? c : 1.0f) * 255.0f;
+    if (!(t > 0.0f))
+        return 0;
+    return (uint8_t)__builtin_lrintf(t);
+}
+
+void span_to_rgba8_scalar(const float *r, const float *g, const float *b, const float *a, int n, uint8_t *out)
+{
+    for (int i = 0; i < n; i++) {
+        out[4 * i + 0] = unorm8(r[i]);
+        out[4 * i + 1] = unorm8(g[i]);
+        out[4 * i + 2] = unorm8(b[i]);
+        out[4 * i + 3] = unorm8(a[i]);
+    }
+}
+
+void span_store_rgba8_scalar(const uint8_t *src, const uint8_t *live, int n, uint8_t *dst)
+{
+    for (int i = 0; i < n; i++)
+        if (live[i])
+            memcpy(dst + 4 * i, src + 4 * i, 4);
+}
+
+bool span_any_live(const uint8_t *live, int n)
+{
+    int i = 0;
+    for (; i + 8 <= n; i += 8) {
+        uint64_t w;
+        memcpy(&w, live + i, 8);
+        if (w)
+            return true;
+    }
+    for (; i < n; i++)
+        if (live[i])
+            return true;
+    return false;
+}

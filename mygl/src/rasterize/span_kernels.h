@@ -1,0 +1,49 @@
+/*
+ * span_kernels.h — the per-pixel loops of the triangle and fragment paths, each in two versions that
+ * give identical bits: a scalar reference (`_scalar`) and an SSE2 version (`_sse2`, x86-64 only) doing
+ * exactly the same IEEE operations in the same order, lane by lane (mulps/addps/divps/cvtps2dq: never
+ * rcpps, rsqrtps or FMA; the build has -ffp-contract=off).  tests/simd/ runs both on random inputs and
+ * requires identical results; MYGL_SIMD=0 in the environment selects the scalar versions at run time.
+ *
+ * The file is standalone (no GL headers) so that the test can compile it directly.
+ *
+ * Planes are a(X, Y) = dady*Y + (dadx*X + a0) (rasterize/triangle.h), evaluated at X = x0 + i.
+ */
+#ifndef MYGL_SPAN_KERNELS_H
+#define MYGL_SPAN_KERNELS_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+/* true unless MYGL_SIMD=0 (read once, by span_kernels_init(); also false where SSE2 is absent). */
+extern bool span_simd_enabled;
+void span_kernels_init(void);
+
+/* z[i] = clamp01(plane(x0+i, fy) [+ off]); clamp01(v) = v > 0 ? (v < 1 ? v : 1) : 0. */
+void span_eval_z_scalar(float a0, float dadx, float dady, float fy, int x0, int n, bool offset, float off, float *z);
+
+/* rw[i] = 1 / plane(x0+i, fy). */
+void span_eval_rw_scalar(float a0, float dadx, float dady, float fy, int x0, int n, float *rw);
+
+/* dst[i] = plane(x0+i, fy) * rw[i]. */
+void span_eval_attr_scalar(float a0, float dadx, float dady, float fy, int x0, int n, const float *rw, float *dst);
+
+/* The depth test alone (no stencil) over live fragments: value = Z24 rne(z * 16777215) or Z16 (the low
+ * 16 bits of z * (65535/65536) + 128); pass = value FUNC stored (func = GL_NEVER..GL_ALWAYS minus
+ * GL_NEVER, i.e. 0..7); failing fragments get live = 0; passing ones store the value when zwrite.
+ * Returns the number of live fragments left. */
+int span_depth_test_scalar(unsigned func, bool z16, bool zwrite, const float *z, uint32_t *zrow, uint8_t *live, int n);
+
+/* out[4i + ch] = unorm8(c[ch][i]) for all i: min(c, 1) * 255, round to nearest even, 0 when not > 0
+ * (fragment.h's float_to_unorm8). */
+void span_to_rgba8_scalar(const float *r, const float *g, const float *b, const float *a, int n, uint8_t *out);
+
+/* dst pixel i = src pixel i (4 bytes) where live[i]. */
+void span_store_rgba8_scalar(const uint8_t *src, const uint8_t *live, int n, uint8_t *dst);
+
+/* Whether any live[i] is set, i < n. */
+bool span_any_live(const uint8_t *live, int n);
+
+#define SPAN_KERNEL(name) name##_scalar
+
+#endif
