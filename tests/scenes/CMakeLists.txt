@@ -18,6 +18,13 @@ if(TARGET scene-runner-mygl AND TARGET mygl-compare)
               -DSCENE=${_name} -DREFERENCE=${_refs}/${_name}.png -DOUTDIR=${_out}/mygl
               -P ${CMAKE_CURRENT_SOURCE_DIR}/check_scene.cmake)
     set_tests_properties(scene_${_name} PROPERTIES ENVIRONMENT ${_env} LABELS "scenes;mygl")
+    # The same scene on the scalar reference kernels (MYGL_SIMD=0, rasterize/span_kernels.h).
+    add_test(NAME scene_scalar_${_name}
+      COMMAND ${CMAKE_COMMAND} -DRUNNER=$<TARGET_FILE:scene-runner-mygl> -DCOMPARE=$<TARGET_FILE:mygl-compare>
+              -DSCENE=${_name} -DREFERENCE=${_refs}/${_name}.png -DOUTDIR=${_out}/mygl-scalar
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/check_scene.cmake)
+    set_tests_properties(scene_scalar_${_name} PROPERTIES ENVIRONMENT "${_env};MYGL_SIMD=0"
+                         LABELS "scenes;mygl;scalar")
   endforeach()
   # The mygl runner must run on libmygl alone: no Mesa libGL, libOSMesa or libGLU anywhere in its closure.
   add_test(NAME scene_runner_mygl_links_only_mygl

@@ -21,29 +21,39 @@ void span_kernels_init(void);
 
 /* z[i] = clamp01(plane(x0+i, fy) [+ off]); clamp01(v) = v > 0 ? (v < 1 ? v : 1) : 0. */
 void span_eval_z_scalar(float a0, float dadx, float dady, float fy, int x0, int n, bool offset, float off, float *z);
+void span_eval_z_sse2(float a0, float dadx, float dady, float fy, int x0, int n, bool offset, float off, float *z);
 
 /* rw[i] = 1 / plane(x0+i, fy). */
 void span_eval_rw_scalar(float a0, float dadx, float dady, float fy, int x0, int n, float *rw);
+void span_eval_rw_sse2(float a0, float dadx, float dady, float fy, int x0, int n, float *rw);
 
 /* dst[i] = plane(x0+i, fy) * rw[i]. */
 void span_eval_attr_scalar(float a0, float dadx, float dady, float fy, int x0, int n, const float *rw, float *dst);
+void span_eval_attr_sse2(float a0, float dadx, float dady, float fy, int x0, int n, const float *rw, float *dst);
 
 /* The depth test alone (no stencil) over live fragments: value = Z24 rne(z * 16777215) or Z16 (the low
  * 16 bits of z * (65535/65536) + 128); pass = value FUNC stored (func = GL_NEVER..GL_ALWAYS minus
  * GL_NEVER, i.e. 0..7); failing fragments get live = 0; passing ones store the value when zwrite.
  * Returns the number of live fragments left. */
 int span_depth_test_scalar(unsigned func, bool z16, bool zwrite, const float *z, uint32_t *zrow, uint8_t *live, int n);
+int span_depth_test_sse2(unsigned func, bool z16, bool zwrite, const float *z, uint32_t *zrow, uint8_t *live, int n);
 
 /* out[4i + ch] = unorm8(c[ch][i]) for all i: min(c, 1) * 255, round to nearest even, 0 when not > 0
  * (fragment.h's float_to_unorm8). */
 void span_to_rgba8_scalar(const float *r, const float *g, const float *b, const float *a, int n, uint8_t *out);
+void span_to_rgba8_sse2(const float *r, const float *g, const float *b, const float *a, int n, uint8_t *out);
 
 /* dst pixel i = src pixel i (4 bytes) where live[i]. */
 void span_store_rgba8_scalar(const uint8_t *src, const uint8_t *live, int n, uint8_t *dst);
+void span_store_rgba8_sse2(const uint8_t *src, const uint8_t *live, int n, uint8_t *dst);
 
 /* Whether any live[i] is set, i < n. */
 bool span_any_live(const uint8_t *live, int n);
 
+#if defined(__x86_64__) || defined(__SSE2__)
+#define SPAN_KERNEL(name) (span_simd_enabled ? name##_sse2 : name##_scalar)
+#else
 #define SPAN_KERNEL(name) name##_scalar
+#endif
 
 #endif

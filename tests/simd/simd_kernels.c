@@ -1,0 +1,108 @@
+/* simd_kernels: every SIMD span kernel must give the scalar reference's bits, on random inputs mixed
+ * with special values (0, -0, 1, values just around 1 and 0.5/255 steps, huge, inf, NaN), every span
+ * length 0..SPAN_MAX and every depth function and format. */
+#include "rasterize/span_kernels.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#define N 256
+#define PAD 4
+
+static uint32_t seed = 0x12345678u;
+static uint32_t rnd(void)
+{
+    seed ^= seed << 13;
+    seed ^= seed >> 17;
+    seed ^= seed << 5;
+    return seed;
+}
+
+static float rndf(void)
+{
+    static const float special[] = { 0.0f, -0.0f, 1.0f, 0.99999994f, 1.0000001f, 0.5f / 255.0f,
+                                     1.5f / 255.0f, 254.5f / 255.0f, -1.0f, 1e30f, -1e30f, INFINITY,
+                                     -INFINITY, NAN, 1e-40f, 0.5f };
+    const uint32_t r = rnd();
+    switch (r % 8) {
+    case 0: return special[(r >> 8) % (sizeof(special) / sizeof(special[0]))];
+    case 1: { float f; uint32_t b = rnd(); memcpy(&f, &b, 4); return f; }
+    case 2: return (float)(rnd() % 256) / 255.0f;
+    default: return (float)(rnd() & 0xffffff) / 16777216.0f * 1.5f - 0.25f;
+    }
+}
+
+static int failures;
+static void check(bool ok, const char *what, int n, int iter)
+{
+    if (!ok && failures++ < 20)
+        fprintf(stderr, "MISMATCH %s n=%d iter=%d\n", what, n, iter);
+}
+
+int main(void)
+{
+    static float z1[N + PAD], z2[N + PAD], rw[N + PAD], a1[N + PAD], a2[N + PAD], c[4][N + PAD];
+    static uint32_t zr1[N], zr2[N];
+    static uint8_t l1[N], l2[N], o1[4 * N + 16], o2[4 * N + 16], d1[4 * N], d2[4 * N];
+    long checks = 0;
+    for (int iter = 0; iter < 4000; iter++) {
+        const int n = iter % (N + 1);
+        const float a0 = rndf(), dadx = (rnd() & 1) ? rndf() : rndf() * 1e-3f, dady = rndf();
+        const float fy = (float)(rnd() % 2048);
+        const int x0 = (int)(rnd() % 2048);
+        const bool offset = rnd() & 1;
+        const float off = rndf() * 0.01f;
+
+        span_eval_z_scalar(a0, dadx, dady, fy, x0, n, offset, off, z1);
+        span_eval_z_sse2(a0, dadx, dady, fy, x0, n, offset, off, z2);
+        check(memcmp(z1, z2, sizeof(float) * n) == 0, "eval_z", n, iter);
+        span_eval_rw_scalar(a0, dadx, dady, fy, x0, n, a1);
+        span_eval_rw_sse2(a0, dadx, dady, fy, x0, n, a2);
+        check(memcmp(a1, a2, sizeof(float) * n) == 0, "eval_rw", n, iter);
+        for (int i = 0; i < N + PAD; i++)
+            rw[i] = rndf();
+        span_eval_attr_scalar(a0, dadx, dady, fy, x0, n, rw, a1);
+        span_eval_attr_sse2(a0, dadx, dady, fy, x0, n, rw, a2);
+        check(memcmp(a1, a2, sizeof(float) * n) == 0, "eval_attr", n, iter);
+
+        /* depth: z in [0, 1] as the span producers give it */
+        for (int i = 0; i < N; i++) {
+            float v = rndf();
+            z1[i] = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
+            if (rnd() % 4 == 0)
+                z1[i] = (float)(rnd() % 65536) / 65535.0f;
+        }
+        const bool z16 = rnd() & 1, zwrite = rnd() & 1;
+        const unsigned func = rnd() % 8;
+        for (int i = 0; i < N; i++) {
+            zr1[i] = zr2[i] = z16 ? rnd() & 0xffff : rnd() & 0xffffff;
+            if (rnd() % 4 == 0)
+                zr1[i] = zr2[i] = z16 ? (uint32_t)lrintf(z1[i] * 65535.0f) : (uint32_t)lrintf(z1[i] * 16777215.0f);
+            l1[i] = l2[i] = (rnd() % 5) != 0;
+        }
+        const int k1 = span_depth_test_scalar(func, z16, zwrite, z1, zr1, l1, n);
+        const int k2 = span_depth_test_sse2(func, z16, zwrite, z1, zr2, l2, n);
+        check(k1 == k2 && memcmp(zr1, zr2, sizeof(zr1)) == 0 && memcmp(l1, l2, sizeof(l1)) == 0, "depth", n, iter);
+
+        for (int ch = 0; ch < 4; ch++)
+            for (int i = 0; i < N + PAD; i++)
+                c[ch][i] = (rnd() & 3) ? (float)(rnd() % 100000) / 99000.0f - 0.005f : rndf();
+        memset(o1, 0xaa, sizeof(o1));
+        memset(o2, 0xaa, sizeof(o2));
+        span_to_rgba8_scalar(c[0], c[1], c[2], c[3], n, o1);
+        span_to_rgba8_sse2(c[0], c[1], c[2], c[3], n, o2);
+        check(memcmp(o1, o2, 4 * (size_t)n) == 0, "to_rgba8", n, iter);
+        for (int i = 0; i < 4 * N; i++)
+            d1[i] = d2[i] = (uint8_t)rnd();
+        for (int i = 0; i < N; i++)
+            l1[i] = (rnd() % 3) != 0 || (iter & 1);
+        span_store_rgba8_scalar(o1, l1, n, d1);
+        span_store_rgba8_sse2(o1, l1, n, d2);
+        check(memcmp(d1, d2, sizeof(d1)) == 0, "store_rgba8", n, iter);
+        check(span_any_live(l1, n) == (memchr(l1, 1, (size_t)n) != NULL), "any_live", n, iter);
+        checks += 7;
+    }
+    printf("%ld kernel comparisons, %d mismatches\n", checks, failures);
+    return failures != 0;
+}
