@@ -18,10 +18,30 @@
 
 #include <math.h>
 #include <string.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 static float clampf01(float v)
 {
     return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
+}
+
+/* n copies of a 32-bit value (memset when its bytes are equal, else 16-byte stores). */
+static void fill32(uint32_t *p, uint32_t v, size_t n)
+{
+    if ((v & 0xffu) * 0x01010101u == v) {
+        memset(p, (int)(v & 0xffu), n * 4);
+        return;
+    }
+    size_t i = 0;
+#if defined(__SSE2__)
+    const __m128i vv = _mm_set1_epi32((int)v);
+    for (; i + 4 <= n; i += 4)
+        _mm_storeu_si128((__m128i *)(p + i), vv);
+#endif
+    for (; i < n; i++)
+        p[i] = v;
 }
 
 static uint32_t quad_clear_depth(const struct framebuffer *fb, double d)
@@ -58,12 +78,23 @@ GLAPI void GLAPIENTRY glClear(GLbitfield mask)
         unsigned char px[4];
         for (int k = 0; k < 4; k++)
             px[k] = float_to_unorm8(clampf01(ctx->clear.color[k]));
-        for (int y = r[1]; y < r[3]; y++) {
-            unsigned char *row = fb->color + ((size_t)y * w + (size_t)r[0]) * 4;
-            for (int x = r[0]; x < r[2]; x++, row += 4)
-                for (int k = 0; k < 4; k++)
-                    if (cm[k])
-                        row[k] = px[k];
+        if (cm[0] && cm[1] && cm[2] && cm[3]) {
+            uint32_t v;
+            memcpy(&v, px, 4);
+            if (r[0] == 0 && (size_t)r[2] == w)     /* whole rows: one run */
+                fill32((uint32_t *)(void *)(fb->color + (size_t)r[1] * w * 4), v, (size_t)(r[3] - r[1]) * w);
+            else
+                for (int y = r[1]; y < r[3]; y++)
+                    fill32((uint32_t *)(void *)(fb->color + ((size_t)y * w + (size_t)r[0]) * 4), v,
+                           (size_t)(r[2] - r[0]));
+        } else {
+            for (int y = r[1]; y < r[3]; y++) {
+                unsigned char *row = fb->color + ((size_t)y * w + (size_t)r[0]) * 4;
+                for (int x = r[0]; x < r[2]; x++, row += 4)
+                    for (int k = 0; k < 4; k++)
+                        if (cm[k])
+                            row[k] = px[k];
+            }
         }
     }
 
@@ -80,16 +111,20 @@ GLAPI void GLAPIENTRY glClear(GLbitfield mask)
             const uint32_t max = framebuffer_depth_max(fb);
             z = (uint32_t)lrint(d * (double)max);
         }
-        for (int y = r[1]; y < r[3]; y++) {
-            uint32_t *row = fb->depth + (size_t)y * w;
-            for (int x = r[0]; x < r[2]; x++)
-                row[x] = z;
-        }
+        if (r[0] == 0 && (size_t)r[2] == w)
+            fill32(fb->depth + (size_t)r[1] * w, z, (size_t)(r[3] - r[1]) * w);
+        else
+            for (int y = r[1]; y < r[3]; y++)
+                fill32(fb->depth + (size_t)y * w + (size_t)r[0], z, (size_t)(r[2] - r[0]));
     }
     if (clear_stencil) {
         const unsigned v = (unsigned)o->clear_stencil & 0xffu;
         for (int y = r[1]; y < r[3]; y++) {
             uint8_t *row = fb->stencil + (size_t)y * w;
+            if (wmask == 0xffu) {
+                memset(row + r[0], (int)v, (size_t)(r[2] - r[0]));
+                continue;
+            }
             for (int x = r[0]; x < r[2]; x++)
                 row[x] = (uint8_t)((v & wmask) | (row[x] & ~wmask));
         }

@@ -147,19 +147,17 @@ void matrix_rotate(struct gl_matrix *mat, float angle_degrees, float x, float y,
         /* Steps 2-5 for v = e_j: v.u = u_j, so (1-c)(v.u)u has components (1-c)*(u_i*u_j);
          * u x e_j has components su[...] with the signs of the cross product; cos(theta) e_j adds c
          * on the diagonal. */
-        for (int j = 0; j < 3; j++) {
-            for (int i = 0; i < 3; i++) {
-                const float parallel = one_c * (u[i] * u[j]);   /* (1-c)(e_j.u) u_i */
-                if (i == j) {
-                    MAT(r, i, j) = parallel + c;                 /* cos(theta) e_j */
-                } else {
-                    /* (u x e_j)_i = +u_k if (j, i, k) is an even permutation, -u_k if odd. */
-                    const int k = 3 - i - j;
-                    const bool even = (j + 1) % 3 == i;
-                    MAT(r, i, j) = even ? parallel + su[k] : parallel - su[k];
-                }
-            }
-        }
+        /* Written out per element (the same expressions as the loop over (j, i) they replace):
+         * (u x e_j)_i = +su_k when (j, i, k) is an even permutation, -su_k when odd. */
+        MAT(r, 0, 0) = one_c * (u[0] * u[0]) + c;
+        MAT(r, 1, 0) = one_c * (u[1] * u[0]) + su[2];
+        MAT(r, 2, 0) = one_c * (u[2] * u[0]) - su[1];
+        MAT(r, 0, 1) = one_c * (u[0] * u[1]) - su[2];
+        MAT(r, 1, 1) = one_c * (u[1] * u[1]) + c;
+        MAT(r, 2, 1) = one_c * (u[2] * u[1]) + su[0];
+        MAT(r, 0, 2) = one_c * (u[0] * u[2]) + su[1];
+        MAT(r, 1, 2) = one_c * (u[1] * u[2]) - su[0];
+        MAT(r, 2, 2) = one_c * (u[2] * u[2]) + c;
     }
     matrix_multf(mat, r, MAT_FLAG_ROTATION);
 }
