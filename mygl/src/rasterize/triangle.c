@@ -43,19 +43,70 @@ static int64_t floor_div(int64_t a, int64_t b)   /* b > 0 */
     return q;
 }
 
-/* Narrow [*lo, *hi] to the pixels X of row Y for which the edge function is positive. */
-static void edge_span(const struct edge *e, int64_t y, int64_t *lo, int64_t *hi)
+/* One edge's bound on the covered pixels X of row Y, stepped exactly from row to row.  With
+ * E(X) = k - dcdx*X, k = c + dcdy*Y:
+ *   dcdx > 0: X <= floor((k - 1) / dcdx)          (an upper bound, kind +1)
+ *   dcdx < 0: X >= floor(-k / -dcdx) + 1          (a lower bound, kind -1)
+ *   dcdx = 0: all or nothing, as k > 0            (kind 0)
+ * The quotient q and remainder r (0 <= r < d) of the numerator by the divisor d are kept; one row adds
+ * dcdy (or -dcdy) to the numerator, i.e. dq = floor(step / d) to q and dr = step - dq*d to r, carrying
+ * when r reaches d: the same integers as dividing on every row, without a division. */
+struct edge_step {
+    int kind;
+    int64_t q, r, d, dq, dr;   /* kind != 0 */
+    int64_t k, dk;             /* kind == 0 */
+};
+
+static void edge_step_init(struct edge_step *s, const struct edge *e, int64_t y)
 {
-    const int64_t k = e->c + e->dcdy * y;     /* E(X) = k - dcdx*X */
+    const int64_t k = e->c + e->dcdy * y;
+    int64_t num, step;
     if (e->dcdx > 0) {
-        const int64_t xmax = floor_div(k - 1, e->dcdx);          /* k - dcdx*X >= 1 */
-        if (xmax < *hi) *hi = xmax;
+        s->kind = 1;
+        s->d = e->dcdx;
+        num = k - 1;
+        step = e->dcdy;
     } else if (e->dcdx < 0) {
-        const int64_t xmin = floor_div(-k, -e->dcdx) + 1;        /* k + |dcdx|*X > 0 */
-        if (xmin > *lo) *lo = xmin;
-    } else if (k <= 0) {
+        s->kind = -1;
+        s->d = -e->dcdx;
+        num = -k;
+        step = -e->dcdy;
+    } else {
+        s->kind = 0;
+        s->k = k;
+        s->dk = e->dcdy;
+        return;
+    }
+    s->q = floor_div(num, s->d);
+    s->r = num - s->q * s->d;
+    s->dq = floor_div(step, s->d);
+    s->dr = step - s->dq * s->d;
+}
+
+/* Narrow [*lo, *hi] to this edge's bound on the current row. */
+static inline void edge_step_bound(const struct edge_step *s, int64_t *lo, int64_t *hi)
+{
+    if (s->kind > 0) {
+        if (s->q < *hi) *hi = s->q;
+    } else if (s->kind < 0) {
+        if (s->q + 1 > *lo) *lo = s->q + 1;
+    } else if (s->k <= 0) {
         *lo = 1;
         *hi = 0;
+    }
+}
+
+static inline void edge_step_next(struct edge_step *s)
+{
+    if (s->kind == 0) {
+        s->k += s->dk;
+        return;
+    }
+    s->q += s->dq;
+    s->r += s->dr;
+    if (s->r >= s->d) {
+        s->r -= s->d;
+        s->q++;
     }
 }
 
@@ -242,10 +293,15 @@ void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const stru
         }
     }
 
+    struct edge_step es[3];
+    for (int i = 0; i < 3; i++)
+        edge_step_init(&es[i], &e[i], py0);
     for (int64_t y = py0; y <= py1; y++) {
         int64_t lo = px0, hi = px1;
-        for (int i = 0; i < 3 && lo <= hi; i++)
-            edge_span(&e[i], y, &lo, &hi);
+        for (int i = 0; i < 3; i++) {
+            edge_step_bound(&es[i], &lo, &hi);
+            edge_step_next(&es[i]);
+        }
         if (lo <= hi)
             shade_run(ctx, &ts, front, (int)y, (int)lo, (int)hi);
     }
