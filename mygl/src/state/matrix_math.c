@@ -7,6 +7,9 @@
 
 #include <math.h>
 #include <string.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #define MAT(m, row, col) (m)[(col) * 4 + (row)]
 
@@ -53,12 +56,31 @@ static void matmul4(float *p, const float *a, const float *b)
 /* P = A * B for affine matrices (bottom row 0,0,0,1): the translation column adds A(i,3) directly. */
 static void matmul34(float *p, const float *a, const float *b)
 {
+#if defined(__SSE2__)
+    /* The same per-element sums as the loop below, four rows (one column of p) at a time:
+     * ((a_i0*b_0j + a_i1*b_1j) + a_i2*b_2j) [+ a_i3]; row 3 is then set to 0 0 0 1.  a is read whole
+     * before p is written (p may be a). */
+    const __m128 c0 = _mm_loadu_ps(a), c1 = _mm_loadu_ps(a + 4), c2 = _mm_loadu_ps(a + 8);
+    const __m128 c3 = _mm_loadu_ps(a + 12);
+    __m128 col[4];
+    for (int j = 0; j < 4; j++) {
+        __m128 v = _mm_add_ps(_mm_add_ps(_mm_mul_ps(c0, _mm_set1_ps(MAT(b, 0, j))),
+                                         _mm_mul_ps(c1, _mm_set1_ps(MAT(b, 1, j)))),
+                              _mm_mul_ps(c2, _mm_set1_ps(MAT(b, 2, j))));
+        if (j == 3)
+            v = _mm_add_ps(v, c3);
+        col[j] = v;
+    }
+    for (int j = 0; j < 4; j++)
+        _mm_storeu_ps(p + 4 * j, col[j]);
+#else
     for (int i = 0; i < 3; i++) {
         const float ai0 = MAT(a, i, 0), ai1 = MAT(a, i, 1), ai2 = MAT(a, i, 2), ai3 = MAT(a, i, 3);
         for (int j = 0; j < 3; j++)
             MAT(p, i, j) = ai0 * MAT(b, 0, j) + ai1 * MAT(b, 1, j) + ai2 * MAT(b, 2, j);
         MAT(p, i, 3) = ai0 * MAT(b, 0, 3) + ai1 * MAT(b, 1, 3) + ai2 * MAT(b, 2, 3) + ai3;
     }
+#endif
     MAT(p, 3, 0) = 0.0f;
     MAT(p, 3, 1) = 0.0f;
     MAT(p, 3, 2) = 0.0f;
