@@ -1,5 +1,6 @@
 /* context.c — creating a context with OSMesa's default state, and destroying it. */
 #include "context/context.h"
+#include "rasterize/span_kernels.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -36,6 +37,7 @@ struct gl_context *context_create(struct gl_context *share)
     if (!ctx)
         return NULL;
     ctx->span = calloc(1, sizeof(*ctx->span));   /* eval starts NULL (rasterize/span.h) */
+    span_kernels_init();
     if (!ctx->span || !dlist_init(&ctx->dlist, share ? &share->dlist : NULL)) {
         free(ctx->span);
         free(ctx);

@@ -18,9 +18,11 @@
 #include "context/context.h"
 #include "fragment/fragment.h"
 #include "rasterize/polygon_offset.h"
+#include "rasterize/span_kernels.h"
 
 #include <math.h>
 #include <stdint.h>
+#include <string.h>
 
 struct edge {
     int64_t c, dcdx, dcdy;   /* dcdx and dcdy already scaled by 256 */
@@ -44,19 +46,70 @@ static int64_t floor_div(int64_t a, int64_t b)   /* b > 0 */
     return q;
 }
 
-/* Narrow [*lo, *hi] to the pixels X of row Y for which the edge function is positive. */
-static void edge_span(const struct edge *e, int64_t y, int64_t *lo, int64_t *hi)
+/* One edge's bound on the covered pixels X of row Y, stepped exactly from row to row.  With
+ * E(X) = k - dcdx*X, k = c + dcdy*Y:
+ *   dcdx > 0: X <= floor((k - 1) / dcdx)          (an upper bound, kind +1)
+ *   dcdx < 0: X >= floor(-k / -dcdx) + 1          (a lower bound, kind -1)
+ *   dcdx = 0: all or nothing, as k > 0            (kind 0)
+ * The quotient q and remainder r (0 <= r < d) of the numerator by the divisor d are kept; one row adds
+ * dcdy (or -dcdy) to the numerator, i.e. dq = floor(step / d) to q and dr = step - dq*d to r, carrying
+ * when r reaches d: the same integers as dividing on every row, without a division. */
+struct edge_step {
+    int kind;
+    int64_t q, r, d, dq, dr;   /* kind != 0 */
+    int64_t k, dk;             /* kind == 0 */
+};
+
+static void edge_step_init(struct edge_step *s, const struct edge *e, int64_t y)
 {
-    const int64_t k = e->c + e->dcdy * y;     /* E(X) = k - dcdx*X */
+    const int64_t k = e->c + e->dcdy * y;
+    int64_t num, step;
     if (e->dcdx > 0) {
-        const int64_t xmax = floor_div(k - 1, e->dcdx);          /* k - dcdx*X >= 1 */
-        if (xmax < *hi) *hi = xmax;
+        s->kind = 1;
+        s->d = e->dcdx;
+        num = k - 1;
+        step = e->dcdy;
     } else if (e->dcdx < 0) {
-        const int64_t xmin = floor_div(-k, -e->dcdx) + 1;        /* k + |dcdx|*X > 0 */
-        if (xmin > *lo) *lo = xmin;
-    } else if (k <= 0) {
+        s->kind = -1;
+        s->d = -e->dcdx;
+        num = -k;
+        step = -e->dcdy;
+    } else {
+        s->kind = 0;
+        s->k = k;
+        s->dk = e->dcdy;
+        return;
+    }
+    s->q = floor_div(num, s->d);
+    s->r = num - s->q * s->d;
+    s->dq = floor_div(step, s->d);
+    s->dr = step - s->dq * s->d;
+}
+
+/* Narrow [*lo, *hi] to this edge's bound on the current row. */
+static inline void edge_step_bound(const struct edge_step *s, int64_t *lo, int64_t *hi)
+{
+    if (s->kind > 0) {
+        if (s->q < *hi) *hi = s->q;
+    } else if (s->kind < 0) {
+        if (s->q + 1 > *lo) *lo = s->q + 1;
+    } else if (s->k <= 0) {
         *lo = 1;
         *hi = 0;
+    }
+}
+
+static inline void edge_step_next(struct edge_step *s)
+{
+    if (s->kind == 0) {
+        s->k += s->dk;
+        return;
+    }
+    s->q += s->dq;
+    s->r += s->dr;
+    if (s->r >= s->d) {
+        s->r -= s->d;
+        s->q++;
     }
 }
 
@@ -102,10 +155,20 @@ static float tri_eval(const void *data, int slot, int x, int y)
     return plane_eval(&ts->p[k], fx, fy) * rw;
 }
 
+/* Fill a span of the triangle and hand it to the fragment stage.  Steps (one row, up to SPAN_MAX):
+ *   1. z (with the setup-path polygon offset) and live for every fragment;
+ *   2. early tests: when fragment_early_depth_ok(ctx) (nothing before the depth test can discard),
+ *      the scissor, stencil and depth tests run here, before the varyings exist, and a span with no
+ *      live fragment left ends (llvmpipe's early depth; the surviving set and the buffers' contents
+ *      are the same as in spec order since none of these tests reads a varying);
+ *   3. 1/w and the active varyings (only the slots of ctx->draw.vary_mask), perspective-divided;
+ *   4. fragment_process_span() for the remaining stages.
+ * The per-pixel loops are span_kernels.h's (scalar reference or SIMD, identical bits). */
 static void shade_run(struct gl_context *ctx, const struct tri_shader *ts, bool front, int y, int x0, int x1)
 {
     struct span *sp = ctx->span;
     const float fy = (float)y;
+    const bool early = fragment_early_depth_ok(ctx);
     for (int start = x0; start <= x1; start += SPAN_MAX) {
         const int n = (x1 - start + 1) < SPAN_MAX ? (x1 - start + 1) : SPAN_MAX;
         sp->x = start;
@@ -116,16 +179,15 @@ static void shade_run(struct gl_context *ctx, const struct tri_shader *ts, bool 
         sp->vary_mask = ctx->draw.vary_mask;
         sp->eval = tri_eval;
         sp->eval_data = ts;
-        float rw[SPAN_MAX];
-        for (int i = 0; i < n; i++) {
-            const float fx = (float)(start + i);
-            float z = plane_eval(&ts->z, fx, fy);
-            if (ts->offset)
-                z = z + ts->off;
-            sp->z[i] = z > 0.0f ? (z < 1.0f ? z : 1.0f) : 0.0f;
-            rw[i] = 1.0f / plane_eval(&ts->w, fx, fy);
-            sp->live[i] = 1;
+        SPAN_KERNEL(span_eval_z)(ts->z.a0, ts->z.dadx, ts->z.dady, fy, start, n, ts->offset, ts->off, sp->z);
+        memset(sp->live, 1, (size_t)n);
+        if (early && !fragment_early_tests(ctx, sp)) {
+            sp->eval = NULL;
+            sp->eval_data = NULL;
+            continue;
         }
+        float rw[SPAN_MAX];
+        SPAN_KERNEL(span_eval_rw)(ts->w.a0, ts->w.dadx, ts->w.dady, fy, start, n, rw);
         for (int k = 0; k < ts->count; k++) {
             float *dst = sp->attr[ts->dst[k]];
             if (ts->constant[k]) {
@@ -133,8 +195,7 @@ static void shade_run(struct gl_context *ctx, const struct tri_shader *ts, bool 
                     dst[i] = ts->value[k];
             } else {
                 const struct plane *p = &ts->p[k];
-                for (int i = 0; i < n; i++)
-                    dst[i] = plane_eval(p, (float)(start + i), fy) * rw[i];
+                SPAN_KERNEL(span_eval_attr)(p->a0, p->dadx, p->dady, fy, start, n, rw, dst);
             }
         }
         fragment_process_span(ctx, sp);
@@ -261,10 +322,15 @@ void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const stru
         }
     }
 
+    struct edge_step es[3];
+    for (int i = 0; i < 3; i++)
+        edge_step_init(&es[i], &e[i], py0);
     for (int64_t y = py0; y <= py1; y++) {
         int64_t lo = px0, hi = px1;
-        for (int i = 0; i < 3 && lo <= hi; i++)
-            edge_span(&e[i], y, &lo, &hi);
+        for (int i = 0; i < 3; i++) {
+            edge_step_bound(&es[i], &lo, &hi);
+            edge_step_next(&es[i]);
+        }
         if (lo <= hi)
             shade_run(ctx, &ts, front, (int)y, (int)lo, (int)hi);
     }
