@@ -5,6 +5,7 @@ project(mygl VERSION 0.1.0 DESCRIPTION "Fixed-function OpenGL 1.x with an OSMesa
 # Options
 # ---------------------------------------------------------------------------------------------
 option(MYGL_BUILD_HARNESS "Build scenes, tools, tests and benchmarks (needs OSMesa, GLU, GLM, OpenImageIO)" ON)
+option(MYGL_DROPIN "Also build drop-in libOSMesa.so.8 and libGLU.so.1 from mygl's objects (build/dropin/)" ON)
 option(MYGL_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 set(CMAKE_C_STANDARD 11)
@@ -30,6 +31,10 @@ endif()
 include(GNUInstallDirs)
 
 add_subdirectory(mygl)
+
+if(MYGL_DROPIN)
+  include(cmake/dropin.cmake)
+endif()
 
 # Install layout: CMake package (find_package(mygl)) and pkg-config file.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/packaging.cmake)
