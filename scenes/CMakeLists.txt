@@ -61,3 +61,18 @@ if(TARGET mygl)
     set_target_properties(scene-runner-mygl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
   endif()
 endif()
+
+# --- Second reference: llvmpipe through EGL (Mesa 25.1 removed OSMesa) ------------------------------------
+# The same scene objects as scene-runner-osmesa (system headers) and the same runner source, whose OSMesa
+# calls and glFinish are routed to EGL by runner/egl_osmesa_shim.h (runner/scene_runner_egl.cpp).  Linked with
+# libEGL + libOpenGL (GLVND) + Mesa's libGLU, never with libOSMesa.
+pkg_check_modules(MESA_EGL IMPORTED_TARGET GLOBAL egl opengl)
+if(MESA_EGL_FOUND)
+  add_executable(scene-runner-egl runner/scene_runner_egl.cpp runner/egl_osmesa_shim.cpp
+                                  $<TARGET_OBJECTS:scenes_osmesa>)
+  target_include_directories(scene-runner-egl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/runner)
+  target_link_libraries(scene-runner-egl PRIVATE PkgConfig::MESA_EGL PkgConfig::MESA_GLU OpenImageIO::OpenImageIO)
+  set_target_properties(scene-runner-egl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+else()
+  message(STATUS "scene-runner-egl: not built, pkg-config finds no egl + opengl (install libegl-dev)")
+endif()
