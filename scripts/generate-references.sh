@@ -1,22 +1,45 @@
 #!/usr/bin/env bash
-# generate-references.sh [BUILD_DIR] — render every scene with Mesa's OSMesa (llvmpipe) into
+# generate-references.sh [--backend osmesa|egl] [BUILD_DIR] — render every scene with Mesa's llvmpipe into
 # reference_images/<name>.png and describe how in reference_images/MANIFEST.md.
-# BUILD_DIR (default: build) must hold bin/scene-runner-osmesa.  Commit the result.
+#   --backend osmesa (default)  bin/scene-runner-osmesa: Mesa's libOSMesa (Mesa <= 25.0)
+#   --backend egl               bin/scene-runner-egl: llvmpipe through EGL (surfaceless platform, a pbuffer),
+#                               for a Mesa without OSMesa; see tests/egl/known_differences.txt for the scenes
+#                               where it does not draw OSMesa's pixels on Mesa 22.3.6.
+# BUILD_DIR (default: build) must hold the runner.  Commit the result.
 set -euo pipefail
 
 repo=$(cd "$(dirname "$0")/.." && pwd)
+backend=osmesa
+while [[ $# -gt 0 ]]; do
+    case $1 in
+        --backend) [[ $# -ge 2 ]] || { echo "generate-references: --backend needs osmesa or egl" >&2; exit 2; }
+                   backend=$2; shift 2 ;;
+        --backend=*) backend=${1#--backend=}; shift ;;
+        -h|--help) sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+        -*) echo "generate-references: unknown option $1 (see --help)" >&2; exit 2 ;;
+        *) break ;;
+    esac
+done
+case $backend in
+    osmesa|egl) ;;
+    *) echo "generate-references: unknown backend '$backend' (osmesa or egl)" >&2; exit 2 ;;
+esac
 build=${1:-$repo/build}
 [[ -d $build ]] && build=$(cd "$build" && pwd)
-runner=$build/bin/scene-runner-osmesa
+runner=$build/bin/scene-runner-$backend
 refs=$repo/reference_images
 if [[ ! -x $runner ]]; then
     echo "generate-references: $runner not found; build it first:" >&2
-    echo "  cmake --build $build --target scene-runner-osmesa" >&2
+    echo "  cmake --build $build --target scene-runner-$backend" >&2
     exit 1
 fi
 
 # No FMA: llvmpipe's output is then the same on every SSE4.1 x86-64 CPU (the runner sets it too).
 export GALLIUM_OVERRIDE_CPU_CAPS=sse4.1
+if [[ $backend == egl ]]; then
+    # llvmpipe, never a GPU driver, on the surfaceless platform (no window system needed).
+    export LIBGL_ALWAYS_SOFTWARE=1 EGL_PLATFORM=surfaceless
+fi
 
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -27,20 +50,26 @@ cp "$tmp"/*.png "$refs"/
 
 info=$("$runner" --info)
 field() { sed -n "s/^$1: //p" <<<"$info"; }
-package=$(dpkg-query -W -f='${Version}' libosmesa6 2>/dev/null || echo "unknown (dpkg-query failed)")
+pkgname=libosmesa6
+[[ $backend == egl ]] && pkgname=libegl-mesa0
+package=$(dpkg-query -W -f='${Version}' $pkgname 2>/dev/null || echo "unknown (dpkg-query failed)")
 count=$(ls "$refs"/*.png | wc -l)
 {
     echo "# Reference images"
     echo
-    echo "Rendered by \`scripts/generate-references.sh\` with \`scene-runner-osmesa\` (Mesa's libOSMesa and libGLU)."
+    if [[ $backend == egl ]]; then
+        echo "Rendered by \`scripts/generate-references.sh --backend egl\` with \`scene-runner-egl\` (llvmpipe through EGL, a pbuffer, and Mesa's libGLU)."
+    else
+        echo "Rendered by \`scripts/generate-references.sh\` with \`scene-runner-osmesa\` (Mesa's libOSMesa and libGLU)."
+    fi
     echo "The test \`references_match_osmesa\` checks that the installed OSMesa still renders exactly these images,"
     echo "and refuses to judge when its GL_VERSION or GL_RENDERER differs from the ones below."
     echo
     echo "- GL_VERSION: \`$(field GL_VERSION)\`"
     echo "- GL_RENDERER: \`$(field GL_RENDERER)\`"
     echo "- GL_VENDOR: \`$(field GL_VENDOR)\`"
-    echo "- libosmesa6 Debian package: \`$package\`"
-    echo "- Environment: \`GALLIUM_OVERRIDE_CPU_CAPS=sse4.1\` (no AVX/FMA; also set by the runner before any context)"
+    echo "- $pkgname Debian package: \`$package\`"
+    echo "- Environment: \`GALLIUM_OVERRIDE_CPU_CAPS=sse4.1\` (no AVX/FMA; also set by the runner before any context)$([[ $backend == egl ]] && echo ', `LIBGL_ALWAYS_SOFTWARE=1`, `EGL_PLATFORM=surfaceless`')"
     echo "- Machine: \`$(uname -m)\`"
     echo "- Date: $(date -u +%Y-%m-%d)"
     echo "- Scenes: $count"

@@ -5,11 +5,16 @@
 #
 # Idempotent: when every package is already installed (dpkg-query), apt is not touched at all,
 # so reruns take well under a second. Any failure stops the script with a non-zero exit status.
+# Then PyOpenGL from PyPI goes into a venv under the build tree (MYGL_PYVENV, default build/pyvenv;
+# scripts/pyopengl-venv.sh), never into the system Python; MYGL_SKIP_PYOPENGL=1 skips that step, and
+# without access to PyPI it only warns (the pyopengl_dropin test is then skipped).
 set -euo pipefail
 
 PACKAGES=(
   build-essential cmake ninja-build pkg-config python3   # toolchain
   libosmesa6-dev libglu1-mesa-dev                         # the oracle: Mesa 22.3.6 OSMesa (llvmpipe) + GLU
+  libegl-dev libegl-mesa0                                 # second reference: llvmpipe through EGL (scene-runner-egl)
+  python3-venv                                            # venv for PyOpenGL (scripts/pyopengl-venv.sh)
   libglm-dev libopenimageio-dev openimageio-tools         # harness: maths, image I/O and diffing
   libgtest-dev googletest libbenchmark-dev                # unit tests and benchmarks
   clang libclang-rt-14-dev                                # second compiler, its sanitizer runtimes
@@ -34,9 +39,19 @@ missing_packages() {
 
 command -v dpkg-query >/dev/null 2>&1 || die "dpkg-query not found: this script supports Debian 12 (bookworm) only"
 
+# PyOpenGL into the project venv (after apt, which provides python3-venv).
+install_pyopengl() {
+  [[ "${MYGL_SKIP_PYOPENGL:-0}" == 1 ]] && return 0
+  local repo
+  repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+  "$repo/scripts/pyopengl-venv.sh" "${MYGL_PYVENV:-$repo/build/pyvenv}" \
+    || echo "install-deps: warning: PyOpenGL not installed; the pyopengl_dropin test will be skipped" >&2
+}
+
 mapfile -t missing < <(missing_packages)
 if [[ ${#missing[@]} -eq 0 ]]; then
   echo "install-deps: all ${#PACKAGES[@]} packages already installed; nothing to do"
+  install_pyopengl
   exit 0
 fi
 
@@ -71,3 +86,4 @@ if [[ ${#still_missing[@]} -ne 0 ]]; then
   die "still not installed after apt-get install: ${still_missing[*]}"
 fi
 echo "install-deps: installed ${missing[*]}"
+install_pyopengl
