@@ -113,3 +113,32 @@ std::string write_diff_image(const std::string &path, const Rgba8Image &ref, con
         return "cannot write " + path + ": " + img.geterror();
     return "";
 }
+
+// Heat map: each pixel's largest channel difference on a fixed ramp, black (0) -> blue (1) -> red
+// (~32) -> yellow (~128) -> white (255), so that maps of different pairs read alike.
+std::string write_heatmap(const std::string &path, const Rgba8Image &a, const Rgba8Image &b)
+{
+    const int w = a.width, h = a.height;
+    ImageBuf delta = IBA::maxchan(IBA::absdiff(wrap(a), wrap(b)));
+    std::vector<uint8_t> d(size_t(w) * h);
+    delta.get_pixels(delta.roi(), TypeDesc::UINT8, d.data());
+    static const struct { float at; float r, g, b; } kRamp[] = {
+        {0, 0, 0, 0}, {1, 0, 0, 160}, {32, 255, 0, 0}, {128, 255, 230, 0}, {255, 255, 255, 255}};
+    std::vector<uint8_t> out(size_t(w) * h * 3);
+    for (size_t i = 0; i < d.size(); ++i) {
+        float v = d[i];
+        int k = 0;
+        while (k < 3 && v > kRamp[k + 1].at)
+            ++k;
+        float t = v <= kRamp[k].at ? 0.0f : (v - kRamp[k].at) / (kRamp[k + 1].at - kRamp[k].at);
+        if (t > 1.0f)
+            t = 1.0f;
+        out[i * 3 + 0] = uint8_t(kRamp[k].r + t * (kRamp[k + 1].r - kRamp[k].r) + 0.5f);
+        out[i * 3 + 1] = uint8_t(kRamp[k].g + t * (kRamp[k + 1].g - kRamp[k].g) + 0.5f);
+        out[i * 3 + 2] = uint8_t(kRamp[k].b + t * (kRamp[k + 1].b - kRamp[k].b) + 0.5f);
+    }
+    ImageBuf img(ImageSpec(w, h, 3, TypeDesc::UINT8), out.data());
+    if (!img.write(path))
+        return "cannot write " + path + ": " + img.geterror();
+    return "";
+}

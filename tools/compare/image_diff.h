@@ -30,3 +30,7 @@ std::string diff_images(const Rgba8Image &a, const Rgba8Image &b, DiffStats &sta
 // Writes an RGB diff image: a faint grey copy of the reference, every differing pixel red (delta 1)
 // to yellow (largest delta), ringed by a dim blue halo so that one lone pixel stands out.
 std::string write_diff_image(const std::string &path, const Rgba8Image &reference, const Rgba8Image &other);
+
+// Writes an RGB heat map of the largest channel difference per pixel on a fixed ramp: black 0, blue 1,
+// red 32, yellow 128, white 255.
+std::string write_heatmap(const std::string &path, const Rgba8Image &a, const Rgba8Image &b);

@@ -9,13 +9,18 @@
 #include <string>
 
 static const char kUsage[] =
-    "usage: mygl-compare A.png B.png [--diff OUT.png] [--fail N]\n"
+    "usage: mygl-compare A.png B.png [--diff OUT.png] [--heatmap OUT.png] [--fail N] [--failpercent P]\n"
+    "                    [--warn N] [--warnpercent P]\n"
     "       mygl-compare --report OUTDIR --mygl DIR --reference DIR [--scenes-list FILE]\n"
     "\n"
     "Pair mode counts the pixels of A and B that differ in any channel, their share, the largest\n"
     "channel difference and the pixels differing by more than 1.  --diff writes an image with every\n"
     "differing pixel red (delta 1) to yellow (largest delta), ringed in blue, over a faint grey B.\n"
-    "Exit 0 if at most N pixels differ (default 0), 1 if more or the sizes differ, 2 on bad\n"
+    "--heatmap writes each pixel's largest channel difference on a fixed ramp (black 0, blue 1, red 32,\n"
+    "yellow 128, white 255).  Thresholds, as idiff's: the pair fails when more pixels differ than\n"
+    "--fail N (a count, default 0) and than --failpercent P (a share of all pixels, default 0); it\n"
+    "warns (result WARN, still exit 0) when, within the failure limit, more differ than --warn N and\n"
+    "--warnpercent P allow.  Exit 0 on PASS or WARN, 1 on FAIL or when the sizes differ, 2 on bad\n"
     "arguments or unreadable files.\n"
     "\n"
     "Report mode compares DIR/NAME.png of mygl against the reference for every scene (those in the\n"
@@ -29,8 +34,20 @@ static int bad_args(const std::string &why)
     return 2;
 }
 
+struct Thresholds {
+    long long fail = 0, warn = -1;            // pixel counts; warn < 0: no warning threshold
+    double fail_percent = 0, warn_percent = -1;
+};
+
+// The larger of a count and a share of the pixels, as a pixel count.
+static long long limit(long long count, double percent, long long pixels)
+{
+    long long by_share = percent > 0 ? (long long)(percent / 100.0 * double(pixels)) : 0;
+    return count > by_share ? count : by_share;
+}
+
 static int pair_mode(const std::string &a_path, const std::string &b_path, const std::string &diff_path,
-                     long long allowed)
+                     const std::string &heatmap_path, const Thresholds &th)
 {
     Rgba8Image a, b;
     std::string err = load_rgba8(a_path, a);
@@ -53,6 +70,13 @@ static int pair_mode(const std::string &a_path, const std::string &b_path, const
             return 2;
         }
     }
+    if (!heatmap_path.empty()) {
+        err = write_heatmap(heatmap_path, a, b);
+        if (!err.empty()) {
+            std::fprintf(stderr, "mygl-compare: %s\n", err.c_str());
+            return 2;
+        }
+    }
     std::printf("%s vs %s\n", a_path.c_str(), b_path.c_str());
     std::printf("size:                %dx%d (%lld px)\n", s.width, s.height, s.pixels);
     std::printf("differing pixels:    %lld (%.4f%%)\n", s.differing, 100.0 * s.share());
@@ -63,18 +87,34 @@ static int pair_mode(const std::string &a_path, const std::string &b_path, const
     std::printf("pixels with delta>1: %lld\n", s.over_one);
     if (!diff_path.empty())
         std::printf("diff image:          %s\n", diff_path.c_str());
+    if (!heatmap_path.empty())
+        std::printf("heat map:            %s\n", heatmap_path.c_str());
+    const long long allowed = limit(th.fail, th.fail_percent, s.pixels);
     bool ok = s.differing <= allowed;
-    std::printf("result:              %s (%lld %s %lld allowed)\n", ok ? "PASS" : "FAIL", s.differing,
-                ok ? "<=" : ">", allowed);
+    bool warn = ok && (th.warn >= 0 || th.warn_percent >= 0) &&
+                s.differing > limit(th.warn < 0 ? 0 : th.warn, th.warn_percent, s.pixels);
+    std::printf("result:              %s (%lld %s %lld allowed)\n", !ok ? "FAIL" : warn ? "WARN" : "PASS",
+                s.differing, ok ? "<=" : ">", allowed);
     return ok ? 0 : 1;
 }
 
 int main(int argc, char **argv)
 {
-    std::string diff, report, mygl, reference, scenes_list;
+    std::string diff, heatmap, report, mygl, reference, scenes_list;
     std::string files[2];
     int nfiles = 0;
-    long long allowed = 0;
+    Thresholds th;
+    auto count_arg = [&](const std::string &opt, const std::string &n, long long &dst) {
+        char *end = nullptr;
+        dst = std::strtoll(n.c_str(), &end, 10);
+        return !n.empty() && !*end && dst >= 0 ? std::string() : opt + " needs a count >= 0, not '" + n + "'";
+    };
+    auto percent_arg = [&](const std::string &opt, const std::string &n, double &dst) {
+        char *end = nullptr;
+        dst = std::strtod(n.c_str(), &end);
+        return !n.empty() && !*end && dst >= 0 && dst <= 100 ? std::string()
+                                                              : opt + " needs a percentage 0..100, not '" + n + "'";
+    };
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
         auto value = [&](std::string &dst) {
@@ -88,6 +128,17 @@ int main(int argc, char **argv)
             std::fputs(kUsage, stdout);
             return 0;
         } else if (a == "--diff") ok = value(diff);
+        else if (a == "--heatmap") ok = value(heatmap);
+        else if (a == "--warn" || a == "--failpercent" || a == "--warnpercent") {
+            std::string n, err;
+            ok = value(n);
+            if (ok) {
+                err = a == "--warn" ? count_arg(a, n, th.warn)
+                      : percent_arg(a, n, a == "--failpercent" ? th.fail_percent : th.warn_percent);
+                if (!err.empty())
+                    return bad_args(err);
+            }
+        }
         else if (a == "--report") ok = value(report);
         else if (a == "--mygl") ok = value(mygl);
         else if (a == "--reference") ok = value(reference);
@@ -97,8 +148,8 @@ int main(int argc, char **argv)
             char *end = nullptr;
             ok = value(n);
             if (ok) {
-                allowed = std::strtoll(n.c_str(), &end, 10);
-                if (n.empty() || *end || allowed < 0)
+                th.fail = std::strtoll(n.c_str(), &end, 10);
+                if (n.empty() || *end || th.fail < 0)
                     return bad_args("--fail needs a count >= 0, not '" + n + "'");
             }
         } else if (a.rfind("--", 0) == 0) return bad_args("unknown option " + a);
@@ -126,5 +177,5 @@ int main(int argc, char **argv)
     }
     if (nfiles != 2)
         return bad_args("needs two images, or --report");
-    return pair_mode(files[0], files[1], diff, allowed);
+    return pair_mode(files[0], files[1], diff, heatmap, th);
 }
