@@ -2,10 +2,30 @@
 #
 #   <prefix>/lib/libmygl.so.MAJOR, libmygl.a, <prefix>/include/GL/*.h   (installed by mygl/CMakeLists.txt)
 #   <prefix>/lib/cmake/mygl/myglConfig.cmake, myglConfigVersion.cmake, myglTargets*.cmake
-#       find_package(mygl) -> imported targets mygl::mygl (shared) and mygl::mygl_static
+#       find_package(mygl) -> imported targets mygl::mygl (shared), mygl::mygl_static, mygl::glu (GLU is
+#       inside libmygl: an INTERFACE target that links mygl::mygl) and, once the GLUT layer (glut/,
+#       target myglut) exists, mygl::glut
 #   <prefix>/lib/pkgconfig/mygl.pc
 #       pkg-config --cflags --libs mygl
 include(CMakePackageConfigHelpers)
+
+# mygl::glu: GLU lives inside libmygl, so the target is an interface that links mygl.  In the build tree
+# the alias mygl::glu works the same way.
+add_library(mygl_glu INTERFACE)
+target_link_libraries(mygl_glu INTERFACE mygl)
+set_target_properties(mygl_glu PROPERTIES EXPORT_NAME glu)
+add_library(mygl::glu ALIAS mygl_glu)
+install(TARGETS mygl_glu EXPORT myglTargets)
+
+# mygl::glut: the GLUT layer (glut/, target myglut) is written on main; export it when it exists.
+if(TARGET myglut)
+  set_target_properties(myglut PROPERTIES EXPORT_NAME glut)
+  if(NOT TARGET mygl::glut)
+    add_library(mygl::glut ALIAS myglut)
+  endif()
+  install(TARGETS myglut EXPORT myglTargets
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+endif()
 
 set(MYGL_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/mygl)
 

@@ -14,6 +14,13 @@ target_link_libraries(consumer PRIVATE mygl::mygl)
 add_executable(consumer_static consumer.c)
 target_link_libraries(consumer_static PRIVATE mygl::mygl_static)
 
-foreach(t consumer consumer_static)
+# mygl::glu: GLU is inside libmygl; the interface target must still give a working link.
+add_executable(consumer_glu consumer.c)
+target_link_libraries(consumer_glu PRIVATE mygl::glu)
+if(TARGET mygl::glut)
+  message(STATUS "mygl::glut is available")
+endif()
+
+foreach(t consumer consumer_static consumer_glu)
   target_compile_options(${t} PRIVATE -Wall -Wextra -Werror)
 endforeach()
