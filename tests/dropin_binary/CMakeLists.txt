@@ -3,6 +3,12 @@
 if(NOT TARGET mygl_dropin_osmesa OR NOT TARGET mygl_dropin_glu)
   return()
 endif()
+# A sanitizer build's drop-ins need the sanitizer runtime loaded first, which an uninstrumented program
+# linked against Mesa (or python3) does not do: these tests run in the plain tree only.
+if(MYGL_SANITIZE)
+  message(STATUS "${CMAKE_CURRENT_SOURCE_DIR}: skipped in a sanitizer build (MYGL_SANITIZE)")
+  return()
+endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 add_executable(dropin_program dropin_program.c)
