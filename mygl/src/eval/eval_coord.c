@@ -43,7 +43,7 @@ static void emit(struct gl_context *ctx, const GLfloat *p, int dim)
 /* An evaluated attribute is a per-vertex input of the draw (Mesa's evaluator emits it like glColor). */
 static void set_evaluated(struct gl_context *ctx, unsigned attrib, GLfloat *dst, const GLfloat *value, int n)
 {
-    immediate_attrib_set(&ctx->immediate, attrib);
+    immediate_attrib_set(ctx, attrib);
     memcpy(dst, value, (size_t)n * sizeof(GLfloat));
 }
 

@@ -373,8 +373,23 @@ static void scale_ubyte(int components, int wi, int hi, const GLubyte *in, int w
 }
 
 /* gluBuild2DMipmapLevelsCore for GL_UNSIGNED_BYTE data. */
+/* The levels a gluBuild*MipmapLevels call uploads: generated level i is texture level user + i, and
+ * only those within [base, max] are given to GL (GLU's *MipmapLevelsCore).  NULL: every level, as is. */
+struct level_range {
+    GLint user, base, max;
+};
+
+static void tex_image_2d_level(const struct level_range *r, GLenum target, GLint level, GLint internal, GLint w,
+                               GLint h, GLenum format, GLenum type, const void *pixels)
+{
+    const GLint actual = r ? r->user + level : level;
+    if (!r || (actual >= r->base && actual <= r->max))
+        glTexImage2D(target, actual, internal, w, h, 0, format, type, pixels);
+}
+
 static GLint build_2d_ubyte(GLenum target, GLint internal, GLint width, GLint height, GLint new_w, GLint new_h,
-                            GLenum format, GLenum type, GLint levels, const void *data)
+                            GLenum format, GLenum type, GLint levels, const void *data,
+                            const struct level_range *range)
 {
     struct store_modes psm;
     retrieve_store_modes(&psm);
@@ -394,7 +409,7 @@ static GLint build_2d_ubyte(GLenum target, GLint internal, GLint width, GLint he
     GLint level = 0;
     if (width == new_w && height == new_h) {
         glPixelStorei(GL_UNPACK_ROW_LENGTH, psm.unpack_row_length);
-        glTexImage2D(target, 0, internal, width, height, 0, format, type, users);
+        tex_image_2d_level(range, target, 0, internal, width, height, format, type, users);
         glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
         if (levels == 0) {
             restore_unpack(&psm);
@@ -433,7 +448,7 @@ static GLint build_2d_ubyte(GLenum target, GLint internal, GLint width, GLint he
     }
     /* GLU uploads this first generated image tightly packed under the user's UNPACK_ALIGNMENT. */
     glPixelStorei(GL_UNPACK_SWAP_BYTES, GL_FALSE);
-    glTexImage2D(target, level, internal, new_w, new_h, 0, format, type, src);
+    tex_image_2d_level(range, target, level, internal, new_w, new_h, format, type, src);
     for (level++; level <= levels; level++) {
         halve_ubyte(cmpts, new_w, new_h, src, dst, rowsize, group_size);
         GLubyte *t = src;
@@ -447,7 +462,7 @@ static GLint build_2d_ubyte(GLenum target, GLint internal, GLint width, GLint he
             new_h /= 2;
         const int row_pad = rowsize % psm.unpack_alignment;
         if (row_pad == 0) {
-            glTexImage2D(target, level, internal, new_w, new_h, 0, format, type, src);
+            tex_image_2d_level(range, target, level, internal, new_w, new_h, format, type, src);
         } else {
             const int new_row = rowsize + psm.unpack_alignment - row_pad;
             GLubyte *img = calloc((size_t)new_row * (size_t)new_h, 1);
@@ -459,7 +474,7 @@ static GLint build_2d_ubyte(GLenum target, GLint internal, GLint width, GLint he
             }
             for (int r = 0; r < new_h; r++)
                 memcpy(img + (size_t)r * (size_t)new_row, src + (size_t)r * (size_t)rowsize, (size_t)rowsize);
-            glTexImage2D(target, level, internal, new_w, new_h, 0, format, type, img);
+            tex_image_2d_level(range, target, level, internal, new_w, new_h, format, type, img);
             free(img);
         }
     }
@@ -487,7 +502,35 @@ GLAPI GLint GLAPIENTRY gluBuild2DMipmaps(GLenum target, GLint internalFormat, GL
     const GLint lh = compute_log((GLuint)h2);
     if (lh > levels)
         levels = lh;
-    return build_2d_ubyte(target, internalFormat, width, height, w2, h2, format, type, levels, data);
+    return build_2d_ubyte(target, internalFormat, width, height, w2, h2, format, type, levels, data, NULL);
+}
+
+/* GLU's isLegalLevels. */
+static bool legal_levels(GLint user, GLint base, GLint max, GLint total)
+{
+    return base >= 0 && base >= user && max >= base && total >= max;
+}
+
+GLAPI GLint GLAPIENTRY gluBuild2DMipmapLevels(GLenum target, GLint internalFormat, GLsizei width, GLsizei height,
+                                              GLenum format, GLenum type, GLint userLevel, GLint baseLevel,
+                                              GLint maxLevel, const void *data)
+{
+    const GLint rc = check_args(format, type);
+    if (rc != 0)
+        return rc;
+    if (width < 1 || height < 1)
+        return GLU_INVALID_VALUE;
+    GLint levels = compute_log((GLuint)width);
+    const GLint lh = compute_log((GLuint)height);
+    if (lh > levels)
+        levels = lh;
+    if (!legal_levels(userLevel, baseLevel, maxLevel, levels + userLevel))
+        return GLU_INVALID_VALUE;
+    if (type != GL_UNSIGNED_BYTE)
+        return GLU_INVALID_ENUM;   /* mygl's GLU builds 2D mipmaps from unsigned bytes only */
+    const struct level_range range = { userLevel, baseLevel, maxLevel };
+    /* No rescaling: the image is used at its own size (GLU passes width, height as the new size). */
+    return build_2d_ubyte(target, internalFormat, width, height, width, height, format, type, levels, data, &range);
 }
 
 /* ---- the 16-bit path (gluScaleImage, gluBuild1DMipmaps) -------------------------------------- */
@@ -642,19 +685,9 @@ GLAPI GLint GLAPIENTRY gluScaleImage(GLenum format, GLsizei wIn, GLsizei hIn, GL
     return 0;
 }
 
-GLAPI GLint GLAPIENTRY gluBuild1DMipmaps(GLenum target, GLint internalFormat, GLsizei width, GLenum format,
-                                         GLenum type, const void *data)
+static GLint build_1d(GLenum target, GLint internalFormat, GLsizei width, GLint new_w, GLenum format,
+                      const void *data, GLint levels, const struct level_range *range)
 {
-    const GLint rc = check_args(format, type);
-    if (rc != 0)
-        return rc;
-    if (width < 1)
-        return GLU_INVALID_VALUE;
-    if (type != GL_UNSIGNED_BYTE)
-        return GLU_INVALID_ENUM;   /* mygl's GLU builds 1D mipmaps from unsigned bytes only */
-    GLint new_w, dummy;
-    closest_fit(1, width, 1, internalFormat, format, type, &new_w, &dummy);
-    const GLint levels = compute_log((GLuint)new_w);
     struct store_modes psm;
     retrieve_store_modes(&psm);
     const int cmpts = elements_per_group(format);
@@ -685,7 +718,9 @@ GLAPI GLint GLAPIENTRY gluBuild1DMipmaps(GLenum target, GLint internalFormat, GL
             image = t;
             image_w = new_w;
         }
-        glTexImage1D(target, level, internalFormat, image_w, 0, format, GL_UNSIGNED_SHORT, image);
+        const GLint actual = range ? range->user + level : level;
+        if (!range || (actual >= range->base && actual <= range->max))
+            glTexImage1D(target, actual, internalFormat, image_w, 0, format, GL_UNSIGNED_SHORT, image);
         if (new_w > 1)
             new_w /= 2;
     }
@@ -693,4 +728,68 @@ GLAPI GLint GLAPIENTRY gluBuild1DMipmaps(GLenum target, GLint internalFormat, GL
     free(image);
     free(other);
     return 0;
+}
+
+GLAPI GLint GLAPIENTRY gluBuild1DMipmaps(GLenum target, GLint internalFormat, GLsizei width, GLenum format,
+                                         GLenum type, const void *data)
+{
+    const GLint rc = check_args(format, type);
+    if (rc != 0)
+        return rc;
+    if (width < 1)
+        return GLU_INVALID_VALUE;
+    if (type != GL_UNSIGNED_BYTE)
+        return GLU_INVALID_ENUM;   /* mygl's GLU builds 1D mipmaps from unsigned bytes only */
+    GLint new_w, dummy;
+    closest_fit(1, width, 1, internalFormat, format, type, &new_w, &dummy);
+    return build_1d(target, internalFormat, width, new_w, format, data, compute_log((GLuint)new_w), NULL);
+}
+
+GLAPI GLint GLAPIENTRY gluBuild1DMipmapLevels(GLenum target, GLint internalFormat, GLsizei width, GLenum format,
+                                              GLenum type, GLint userLevel, GLint baseLevel, GLint maxLevel,
+                                              const void *data)
+{
+    const GLint rc = check_args(format, type);
+    if (rc != 0)
+        return rc;
+    if (width < 1)
+        return GLU_INVALID_VALUE;
+    const GLint levels = compute_log((GLuint)width);
+    if (!legal_levels(userLevel, baseLevel, maxLevel, levels + userLevel))
+        return GLU_INVALID_VALUE;
+    if (type != GL_UNSIGNED_BYTE)
+        return GLU_INVALID_ENUM;
+    const struct level_range range = { userLevel, baseLevel, maxLevel };
+    return build_1d(target, internalFormat, width, width, format, data, levels, &range);
+}
+
+/* 3D mipmaps need 3D textures, which mygl does not implement: after GLU's own argument checks the
+ * base level goes to glTexImage3D, whose GL error (GL_INVALID_OPERATION, with a message) says so. */
+static GLint build_3d_unsupported(GLenum target, GLint internalFormat, GLsizei width, GLsizei height, GLsizei depth,
+                                  GLenum format, GLenum type, const void *data)
+{
+    const GLint rc = check_args(format, type);
+    if (rc != 0)
+        return rc;
+    if (width < 1 || height < 1 || depth < 1)
+        return GLU_INVALID_VALUE;
+    if (type == GL_BITMAP)
+        return GLU_INVALID_ENUM;
+    glTexImage3D(target, 0, internalFormat, width, height, depth, 0, format, type, data);
+    return 0;   /* like GLU, the GL error (if any) is left for the program to read */
+}
+
+GLAPI GLint GLAPIENTRY gluBuild3DMipmaps(GLenum target, GLint internalFormat, GLsizei width, GLsizei height,
+                                         GLsizei depth, GLenum format, GLenum type, const void *data)
+{
+    return build_3d_unsupported(target, internalFormat, width, height, depth, format, type, data);
+}
+
+GLAPI GLint GLAPIENTRY gluBuild3DMipmapLevels(GLenum target, GLint internalFormat, GLsizei width, GLsizei height,
+                                              GLsizei depth, GLenum format, GLenum type, GLint userLevel,
+                                              GLint baseLevel, GLint maxLevel, const void *data)
+{
+    if (!legal_levels(userLevel, baseLevel, maxLevel, maxLevel))
+        return GLU_INVALID_VALUE;
+    return build_3d_unsupported(target, internalFormat, width, height, depth, format, type, data);
 }

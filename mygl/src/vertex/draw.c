@@ -55,6 +55,15 @@ static bool uses_draw_pipeline(const struct gl_context *ctx, const struct vertex
     return any_clipped(v, count);
 }
 
+/* GL_FLAT sends quads through the draw pipeline's flat-shade stage only when there is a colour
+ * varying to make flat: a uniform colour (draw.h) is folded into the fragment shader instead, and the
+ * quads keep the rectangle path's diagonal (measured: the red book's flat-shaded checker quads). */
+static bool flat_varyings(const struct gl_context *ctx)
+{
+    const unsigned colours = VARYMASK_COLOR0 | VARYMASK_COLOR1 | VARYMASK_BCOLOR0 | VARYMASK_BCOLOR1;
+    return ctx->polygon.shade_model == GL_FLAT && (ctx->draw.vary_mask & colours & ~ctx->draw.uniform_vary_mask);
+}
+
 static void draw_triangles_of(const struct tri_sink *s, GLenum mode, const struct vertex *v, int n)
 {
     switch (mode) {
@@ -84,7 +93,7 @@ static void draw_triangles_of(const struct tri_sink *s, GLenum mode, const struc
          * vertex outside the volume goes through the rectangle fallback, (v0,v1,v2) (v0,v2,v3);
          * an indexed draw, flat shading or any clipped vertex in the draw decomposes as
          * (v0,v1,v3) (v1,v2,v3). */
-        const bool decompose = s->ctx->draw.indexed || s->ctx->polygon.shade_model == GL_FLAT ||
+        const bool decompose = s->ctx->draw.indexed || flat_varyings(s->ctx) ||
                                uses_draw_pipeline(s->ctx, v, n - n % 4);
         for (int i = 3; i < n; i += 4) {
             const struct vertex *q = &v[i - 3];

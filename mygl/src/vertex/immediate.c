@@ -104,6 +104,20 @@ void immediate_flush(struct gl_context *ctx)
     lighting_batch_done(ctx);
 }
 
+void immediate_attrib_set(struct gl_context *ctx, unsigned attrib)
+{
+    struct immediate *im = &ctx->immediate;
+    if (im->per_vertex_attribs & attrib)
+        return;
+    if (im->inside) {
+        immediate_flush_completed(ctx);
+        im->per_vertex_attribs |= attrib;
+    } else if (im->count > 0) {
+        immediate_flush(ctx);
+        im->per_vertex_attribs |= attrib;
+    }
+}
+
 void immediate_flush_completed(struct gl_context *ctx)
 {
     struct immediate *im = &ctx->immediate;
@@ -196,7 +210,7 @@ VERTEX_FAMILY(d, GLdouble)
 
 static void set_color(struct gl_context *ctx, GLfloat r, GLfloat g, GLfloat b, GLfloat a)
 {
-    immediate_attrib_set(&ctx->immediate, ATTRIB_COLOR0);
+    immediate_attrib_set(ctx, ATTRIB_COLOR0);
     ctx->current.color[0] = r;
     ctx->current.color[1] = g;
     ctx->current.color[2] = b;

@@ -8,7 +8,7 @@
 
 static void set_normal(struct gl_context *ctx, GLfloat x, GLfloat y, GLfloat z)
 {
-    immediate_attrib_set(&ctx->immediate, ATTRIB_NORMAL);
+    immediate_attrib_set(ctx, ATTRIB_NORMAL);
     ctx->current.normal[0] = x;
     ctx->current.normal[1] = y;
     ctx->current.normal[2] = z;

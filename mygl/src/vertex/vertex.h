@@ -103,14 +103,13 @@ struct immediate {
     unsigned per_vertex_attribs;
 };
 
-/* Note that the input `attrib` was just set (glColor, glNormal, glTexCoord, ...). */
-static inline void immediate_attrib_set(struct immediate *im, unsigned attrib)
-{
-    if (im->inside || im->count > 0)
-        im->per_vertex_attribs |= attrib;
-}
-
+/* Note that the input `attrib` (ATTRIB_*) was just set by glColor, glNormal, ... .  As Mesa's vbo
+ * upgrades its vertex format: outside glBegin/glEnd with no vertex pending only the current value
+ * changes (the input stays a uniform); with vertices pending they are drawn first; inside
+ * glBegin/glEnd the completed primitives are drawn first; from then on the input is per-vertex
+ * (measured: a constant colour set before a batch is exact, one set between batches interpolated). */
 struct gl_context;
+void immediate_attrib_set(struct gl_context *ctx, unsigned attrib);
 
 /* Draw everything the immediate buffer holds (no-op if empty). */
 void immediate_flush(struct gl_context *ctx);
