@@ -16,6 +16,7 @@
  */
 #include "rasterize/span_kernels.h"
 
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -26,11 +27,20 @@ bool span_simd_enabled = true;
 bool span_simd_enabled = false;
 #endif
 
+#ifdef HAVE_SSE2
+static void read_simd_setting(void)
+{
+    const char *e = getenv("MYGL_SIMD");
+    span_simd_enabled = !(e && e[0] == '0' && e[1] == '\0');
+}
+#endif
+
+/* Read MYGL_SIMD once per process: contexts may be created on several threads at once. */
 void span_kernels_init(void)
 {
 #ifdef HAVE_SSE2
-    const char *e = getenv("MYGL_SIMD");
-    span_simd_enabled = !(e && e[0] == '0' && e[1] == '\0');
+    static pthread_once_t once = PTHREAD_ONCE_INIT;
+    pthread_once(&once, read_simd_setting);
 #endif
 }
 
