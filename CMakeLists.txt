@@ -36,10 +36,6 @@ if(MYGL_DROPIN)
   include(cmake/dropin.cmake)
 endif()
 
-# Install layout: CMake package (find_package(mygl)) and pkg-config file.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/packaging.cmake)
-  include(cmake/packaging.cmake)
-endif()
 
 if(MYGL_BUILD_HARNESS)
   enable_testing()
@@ -51,4 +47,10 @@ if(MYGL_BUILD_HARNESS)
       add_subdirectory(${dir})
     endif()
   endforeach()
+endif()
+
+# Install layout: CMake package (find_package(mygl): mygl::mygl, mygl::glu, and mygl::glut when the GLUT
+# layer is built) and pkg-config file.  Last, so that every exported target exists.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/packaging.cmake)
+  include(cmake/packaging.cmake)
 endif()

@@ -11,7 +11,8 @@ set(MYGLUT_SOURCES
 
 function(myglut_library tgt)
   add_library(${tgt} STATIC ${MYGLUT_SOURCES})
-  target_include_directories(${tgt} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_include_directories(${tgt} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_compile_definitions(${tgt} PRIVATE _POSIX_C_SOURCE=200809L)
   target_link_libraries(${tgt} PUBLIC ${ARGN} m)
   set_target_properties(${tgt} PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -24,3 +25,7 @@ myglut_library(myglut_osmesa PkgConfig::OSMESA PkgConfig::MESA_GLU)
 if(TARGET mygl)
   myglut_library(myglut mygl)
 endif()
+
+# The GLUT header is installed beside mygl's (the library itself is exported as mygl::glut by
+# cmake/packaging.cmake).
+install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/include/GL/glut.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/GL)
