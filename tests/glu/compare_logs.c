@@ -27,13 +27,9 @@ static char *read_all(const char *cmd, size_t *len)
     return buf;
 }
 
-int main(int argc, char **argv)
+/* Compares the two logs; 0 when they hold the same calls, 1 otherwise. */
+static int compare(char *a, char *b)
 {
-    if (argc != 3) { fprintf(stderr, "usage: %s mesa-prog mygl-prog\n", argv[0]); return 2; }
-    size_t la, lb;
-    static char *a, *b; /* static: still reachable at exit, for LeakSanitizer */
-    a = read_all(argv[1], &la);
-    b = read_all(argv[2], &lb);
     long line = 0, calls = 0, context_line = 0;
     char *pa = a, *pb = b, *ctx = NULL;
     for (;;) {
@@ -60,4 +56,16 @@ int main(int argc, char **argv)
     printf("compared %ld GL calls: identical\n", calls);
     if (calls == 0) { fprintf(stderr, "FAIL: no GL calls were recorded\n"); return 1; }
     return 0;
+}
+
+int main(int argc, char **argv)
+{
+    if (argc != 3) { fprintf(stderr, "usage: %s mesa-prog mygl-prog\n", argv[0]); return 2; }
+    size_t la, lb;
+    char *a = read_all(argv[1], &la);
+    char *b = read_all(argv[2], &lb);
+    int rc = compare(a, b);
+    free(a);
+    free(b);
+    return rc;
 }

@@ -101,7 +101,7 @@ static size_t image_extent(const struct pixel_store *p, GLsizei w, GLsizei h, GL
         const int c = format_components(format) ? format_components(format) : 1;
         stride = (row_pixels * (size_t)c + 7) / 8;
         stride = (stride + align - 1) / align * align;
-        first_row_bytes = ((size_t)p->skip_pixels + (size_t)w) * (size_t)c / 8 + 1;
+        first_row_bytes = (((size_t)p->skip_pixels + (size_t)w) * (size_t)c + 7) / 8; /* whole bytes holding the last bit */
     } else {
         const size_t bpp = (size_t)pixel_bytes(format, type);
         if (bpp == 0)
