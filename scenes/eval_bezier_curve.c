@@ -47,7 +47,7 @@ static void draw(void)
     glDisable(GL_MAP1_VERTEX_3);
     glEnable(GL_MAP1_VERTEX_4);
     glMap1d(GL_MAP1_VERTEX_4, 0.0, 1.0, 4, 3, &arc[0][0]);
-    glColor3f(0.2f, 1.0f, 1.0f);   /* 0.3 (76.5 in 8 bits) exposes a lines issue, see docs/llvmpipe-measured.md */
+    glColor3f(0.3f, 1.0f, 1.0f);   /* 0.3 is 76.5 in 8 bits: exact only because the uniform colour is not interpolated */
     glMapGrid1f(16, 0.0f, 1.0f);
     glEvalMesh1(GL_LINE, 0, 16);
 
