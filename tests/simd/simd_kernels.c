@@ -33,6 +33,18 @@ static float rndf(void)
     }
 }
 
+/* Same bits, or both NaN: when both factors of a product are NaN, which payload survives depends on
+ * the operand order the compiler picks for the scalar `a * b` (x86 keeps the first operand's), and C
+ * leaves it unspecified.  No later stage looks at a NaN's payload (conversions and clamps treat every
+ * NaN alike), so only the NaN-ness has to match. */
+static bool same_floats(const float *a, const float *b, int n)
+{
+    for (int i = 0; i < n; i++)
+        if (memcmp(&a[i], &b[i], sizeof(float)) != 0 && !(isnan(a[i]) && isnan(b[i])))
+            return false;
+    return true;
+}
+
 static int failures;
 static void check(bool ok, const char *what, int n, int iter)
 {
@@ -64,7 +76,7 @@ int main(void)
             rw[i] = rndf();
         span_eval_attr_scalar(a0, dadx, dady, fy, x0, n, rw, a1);
         span_eval_attr_sse2(a0, dadx, dady, fy, x0, n, rw, a2);
-        check(memcmp(a1, a2, sizeof(float) * n) == 0, "eval_attr", n, iter);
+        check(same_floats(a1, a2, n), "eval_attr", n, iter);
 
         /* depth: z in [0, 1] as the span producers give it */
         for (int i = 0; i < N; i++) {
