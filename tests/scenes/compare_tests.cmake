@@ -9,7 +9,7 @@ set_tests_properties(compare_fixtures_write PROPERTIES FIXTURES_REQUIRED compare
 # name, expected exit code, regex the output must match, then the arguments.
 function(compare_test name code regex)
   add_test(NAME compare_${name}
-    COMMAND ${CMAKE_COMMAND} -DCODE=${code} -DREGEX=${regex} -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake
+    COMMAND ${CMAKE_COMMAND} -DCODE=${code} -DREGEX=${regex} -P ${PROJECT_SOURCE_DIR}/tests/tools/expect_tool.cmake
             $<TARGET_FILE:mygl-compare> ${ARGN})
   set_tests_properties(compare_${name} PROPERTIES FIXTURES_REQUIRED compare_fx LABELS compare)
 endfunction()
