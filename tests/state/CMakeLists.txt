@@ -12,10 +12,19 @@ else()
 endif()
 
 # misc_vs_osmesa: draw/read buffer names, hints, colour index and sample coverage state.
-mygl_tests_reference_exe(misc_dump_osmesa misc_dump.c)
-if(MYGL_TESTS_HAVE_MYGL)
-  mygl_tests_mygl_exe(misc_dump_mygl misc_dump.c)
-  mygl_tests_add_comparison(misc_vs_osmesa misc_dump misc_dump_osmesa misc_dump_mygl)
-else()
-  mygl_tests_placeholder(misc_vs_osmesa)
-endif()
+# get_audit_vs_osmesa: every GL 1.1 state value in all four glGet variants and glIsEnabled, in the default
+#   state, after random state changes, with client state, feedback/selection and a list being compiled.
+# attrib_vs_osmesa: glPushAttrib/glPopAttrib errors (overflow, underflow, Begin/End), display lists, eye-space
+#   restores and texture rebinding (attrib_dump.c; its seeded part needs -DATTRIB_SEEDS, see there).
+foreach(_pair misc_dump:misc get_audit:get_audit attrib_dump:attrib)
+  string(REPLACE ":" ";" _pair ${_pair})
+  list(GET _pair 0 _src)
+  list(GET _pair 1 _test)
+  mygl_tests_reference_exe(${_src}_osmesa ${_src}.c)
+  if(MYGL_TESTS_HAVE_MYGL)
+    mygl_tests_mygl_exe(${_src}_mygl ${_src}.c)
+    mygl_tests_add_comparison(${_test}_vs_osmesa ${_src} ${_src}_osmesa ${_src}_mygl)
+  else()
+    mygl_tests_placeholder(${_test}_vs_osmesa)
+  endif()
+endforeach()

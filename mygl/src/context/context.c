@@ -84,6 +84,7 @@ struct gl_context *context_create(struct gl_context *share)
     lines_points_init(&ctx->lines_points);
     eval_init(&ctx->eval);
     ctx->osmesa.y_up = true;
+    attrib_stack_init(ctx);
     return ctx;
 }
 
@@ -92,6 +93,7 @@ void context_destroy(struct gl_context *ctx)
     if (!ctx)
         return;
     immediate_free(&ctx->immediate);
+    attrib_stack_free(&ctx->attrib);
     eval_free(&ctx->eval);
     lighting_free(&ctx->lighting);
     texture_state_free(&ctx->texture);

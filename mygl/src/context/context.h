@@ -30,6 +30,7 @@
 #include "eval/eval.h"
 #include "state/lighting.h"
 #include "state/fog.h"
+#include "state/attrib_stack.h"
 
 /* One matrix stack (modelview, projection, or one texture unit's). */
 struct matrix_stack {
@@ -122,6 +123,7 @@ struct gl_context {
     struct texture_state texture;     /* texture objects, units, environments, texgen (texture/) */
     struct fragops_state ops;         /* per-fragment operations and the pixel path */
     struct eval_state eval;           /* evaluators (eval/eval.h) */
+    struct attrib_stack attrib;       /* glPushAttrib / glPopAttrib (state/attrib_stack.h) */
 };
 
 /* The thread's current context (NULL if none). */

@@ -19,6 +19,7 @@ void feedback_init(struct feedback_state *fs)
 {
     memset(fs, 0, sizeof(*fs));
     fs->render_mode = GL_RENDER;
+    fs->type = GL_2D;              /* GL_FEEDBACK_BUFFER_TYPE before any glFeedbackBuffer (measured) */
     fs->hit_min_z = 1.0f;
     fs->hit_max_z = -1.0f;
 }

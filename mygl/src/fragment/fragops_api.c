@@ -28,8 +28,9 @@ void fragops_init(struct gl_context *ctx)
     o->alpha_func = GL_ALWAYS;
     for (int f = 0; f < 2; f++) {
         o->stencil[f].func = GL_ALWAYS;
-        o->stencil[f].value_mask = ~0u;
-        o->stencil[f].write_mask = ~0u;
+        /* Mesa initialises both masks to 0xff (measured: read back 0xff even with no stencil bits) */
+        o->stencil[f].value_mask = 0xffu;
+        o->stencil[f].write_mask = 0xffu;
         o->stencil[f].fail = o->stencil[f].zfail = o->stencil[f].zpass = GL_KEEP;
     }
     o->blend_src_rgb = o->blend_src_a = GL_ONE;
@@ -49,6 +50,7 @@ void fragops_init(struct gl_context *ctx)
         o->maps[m].size = 1;   /* one entry, 0.0 */
     o->raster.valid = true;
     o->raster.win[3] = 1.0f;
+    o->raster.index = 1.0f;
     o->raster.color[0] = o->raster.color[1] = o->raster.color[2] = o->raster.color[3] = 1.0f;
     o->raster.secondary_color[3] = 1.0f;
     for (int u = 0; u < MYGL_MAX_TEXTURE_UNITS; u++)
@@ -77,8 +79,6 @@ bool *fragops_capability(struct gl_context *ctx, GLenum cap)
     case GL_POLYGON_OFFSET_LINE:   return &o->offset_line;
     case GL_POLYGON_OFFSET_POINT:  return &o->offset_point;
     case GL_POLYGON_STIPPLE:       return &o->poly_stipple;
-    case GL_MAP_COLOR:             return &o->map_color;
-    case GL_MAP_STENCIL:           return &o->map_stencil;
     default:
         if (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + MYGL_MAX_CLIP_PLANES)
             return &o->clip_on[cap - GL_CLIP_PLANE0];

@@ -51,7 +51,8 @@ enum { PM_I_TO_I, PM_S_TO_S, PM_I_TO_R, PM_I_TO_G, PM_I_TO_B, PM_I_TO_A,
 struct raster_pos {
     bool valid;
     GLfloat win[4];         /* window x, y (GL, y up), z in [0,1], clip w */
-    GLfloat distance;       /* eye distance, for fog */
+    GLfloat distance;       /* length of the eye-space position (measured), for fog */
+    GLfloat index;          /* GL_CURRENT_RASTER_INDEX: 1, never changed in RGBA mode (measured) */
     GLfloat color[4];       /* latched colour (GL_CURRENT_RASTER_COLOR) */
     GLfloat secondary_color[4];
     GLfloat texcoord[MYGL_MAX_TEXTURE_UNITS][4];

@@ -8,6 +8,9 @@
  * and texture coordinates are latched from the vertex stage's outputs, so lit colours arrive through
  * vertex_stage_run when lighting is added there (hook for the lighting area); until then it is the
  * clamped current colour.
+ * Measured against OSMesa: GL_CURRENT_RASTER_DISTANCE is the length of the eye-space position (x, y, z
+ * of modelview x obj, whatever the fog state), and without lighting the raster colour is the current
+ * colour unclamped (lit colours come from the vertex stage).
  * glWindowPos is always valid: (x, y) as given, z = clamp01(z) * (far - near) + near, and the current
  * (unlit) colour.
  */
@@ -15,6 +18,7 @@
 #include "clip/clip.h"
 #include "vertex/vertex_stage.h"
 
+#include <math.h>
 #include <string.h>
 
 static void raster_pos(struct gl_context *ctx, GLfloat x, GLfloat y, GLfloat z, GLfloat w)
@@ -41,14 +45,29 @@ static void raster_pos(struct gl_context *ctx, GLfloat x, GLfloat y, GLfloat z, 
         return;
     }
     rp->valid = true;
-    rp->win[0] = v.win[0];
-    rp->win[1] = (float)ctx->fb.height - v.win[1];
-    rp->win[2] = v.win[2];
-    rp->win[3] = v.clip[3];   /* GL_CURRENT_RASTER_POSITION w is the clip w (measured) */
-    rp->distance = 0.0f;   /* fog distance: for the fog area to fill in */
+    /* The window position as Mesa's fixed-function glRasterPos computes it on the CPU: eye =
+     * modelview x obj, clip = projection x eye (two products, not the MVP), ndc = clip * (1/w), then
+     * the viewport mapping in GL's y-up window space (measured: 1 ulp from the MVP route). */
+    const float *mv = stack_top(&ctx->transform.modelview)->m;
+    const float *pr = stack_top(&ctx->transform.projection)->m;
+    float eye[4], clip[4];
+    for (int r = 0; r < 4; r++)
+        eye[r] = mv[r] * v.obj[0] + mv[4 + r] * v.obj[1] + mv[8 + r] * v.obj[2] + mv[12 + r] * v.obj[3];
+    for (int r = 0; r < 4; r++)
+        clip[r] = pr[r] * eye[0] + pr[4 + r] * eye[1] + pr[8 + r] * eye[2] + pr[12 + r] * eye[3];
+    const float d = clip[3] == 0.0f ? 1.0f : 1.0f / clip[3];
+    const GLint *vp = ctx->transform.viewport;
+    const double n = ctx->transform.depth_range[0], f = ctx->transform.depth_range[1];
+    const float sx = (float)vp[2] * 0.5f, sy = (float)vp[3] * 0.5f;
+    const float sz = (float)(0.5 * (f - n)), tz = (float)(0.5 * (f + n));
+    rp->win[0] = clip[0] * d * sx + (sx + (float)vp[0]);
+    rp->win[1] = clip[1] * d * sy + (sy + (float)vp[1]);
+    rp->win[2] = clip[2] * d * sz + tz;
+    rp->win[3] = clip[3];   /* GL_CURRENT_RASTER_POSITION w is the clip w (measured) */
+    rp->distance = sqrtf(eye[0] * eye[0] + eye[1] * eye[1] + eye[2] * eye[2]);
     const unsigned mask = ctx->draw.vary_mask;
     for (int k = 0; k < 4; k++) {
-        rp->color[k] = v.vary[VARY_COLOR0 + k];
+        rp->color[k] = ctx->lighting.enabled ? v.vary[VARY_COLOR0 + k] : cur->color[k];
         rp->secondary_color[k] = (mask & VARYMASK_COLOR1) ? v.vary[VARY_COLOR1 + k] : 0.0f;
     }
     for (int u = 0; u < MYGL_MAX_TEXTURE_UNITS; u++)

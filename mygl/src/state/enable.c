@@ -1,5 +1,6 @@
 /* enable.c — glEnable, glDisable and glIsEnabled for the capabilities mygl implements. */
 #include "context/context.h"
+#include "state/enable.h"
 
 /* The boolean behind a capability, or NULL if mygl does not know it. */
 static bool *capability(struct gl_context *ctx, GLenum cap)
@@ -35,6 +36,11 @@ static bool *capability(struct gl_context *ctx, GLenum cap)
         if (e)
             return e;
     }
+    {
+        bool *m = misc_state_capability(ctx, cap);   /* multisample (misc_state.c) */
+        if (m)
+            return m;
+    }
     switch (cap) {
     /* Lighting and fog (state/lighting.h, state/fog.h) */
     case GL_LIGHTING:       return &ctx->lighting.enabled;
@@ -49,19 +55,24 @@ static bool *capability(struct gl_context *ctx, GLenum cap)
     }
 }
 
-static void set_enabled(GLenum cap, bool value)
+bool enable_set(struct gl_context *ctx, GLenum cap, bool value)
 {
-    GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     bool *flag = capability(ctx, cap);
-    if (!flag) {
-        gl_error(ctx, GL_INVALID_ENUM);
-        return;
-    }
+    if (!flag)
+        return false;
     if (*flag == value)
-        return;
+        return true;
     FLUSH_VERTICES(ctx);
     *flag = value;
     lighting_enable_changed(ctx, cap);
+    return true;
+}
+
+static void set_enabled(GLenum cap, bool value)
+{
+    GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    if (!enable_set(ctx, cap, value))
+        gl_error(ctx, GL_INVALID_ENUM);
 }
 
 GLAPI void GLAPIENTRY glEnable(GLenum cap)

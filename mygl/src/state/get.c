@@ -32,6 +32,22 @@ static void put_int(struct state_values *s, GLint v)
     put_ints(s, 1, &v);
 }
 
+/* An unsigned value (Mesa's TYPE_UINT): integers clamp to INT_MAX, floats and doubles convert. */
+static void put_uint(struct state_values *s, GLuint v)
+{
+    s->kind = KIND_FLOAT;
+    s->count = 1;
+    s->v[0] = (double)v;
+}
+
+/* Mesa reports the stencil reference clamped to [0, 2^stencil bits - 1] (measured: 257 reads 255). */
+static GLint stencil_ref(const struct gl_context *ctx, GLint ref)
+{
+    const int bits = ctx->fb.color ? ctx->fb.stencil_bits : ctx->osmesa.stencil_bits;
+    const GLint max = bits > 0 ? (GLint)((1u << bits) - 1u) : 0;
+    return ref < 0 ? 0 : ref > max ? max : ref;
+}
+
 static void put_floats(struct state_values *s, enum value_kind kind, int n, const GLfloat *v)
 {
     s->kind = kind;
@@ -44,6 +60,19 @@ static void put_floats(struct state_values *s, enum value_kind kind, int n, cons
 static bool fragment_colors_clamped(const struct gl_context *ctx)
 {
     return ctx->fragment.clamp_fragment_color != GL_FALSE;
+}
+
+/* The clear and blend colours are stored unclamped and read back clamped while fragment colours are
+ * clamped (Mesa's get.c; measured for both). */
+static void put_color(const struct gl_context *ctx, struct state_values *s, const GLfloat *color)
+{
+    GLfloat c[4];
+    for (int i = 0; i < 4; i++) {
+        c[i] = color[i];
+        if (fragment_colors_clamped(ctx))
+            c[i] = c[i] > 0.0f ? (c[i] < 1.0f ? c[i] : 1.0f) : 0.0f;
+    }
+    put_floats(s, KIND_SCALED, 4, c);
 }
 
 static const struct gl_matrix *stack_top_const(const struct matrix_stack *st)
@@ -106,17 +135,7 @@ static bool fetch_state(const struct gl_context *ctx, GLenum pname, struct state
     case GL_CLAMP_VERTEX_COLOR:  put_int(s, (GLint)ctx->fragment.clamp_vertex_color); return true;
     case GL_CLAMP_FRAGMENT_COLOR: put_int(s, (GLint)ctx->fragment.clamp_fragment_color); return true;
     case GL_CLAMP_READ_COLOR:    put_int(s, (GLint)ctx->fragment.clamp_read_color); return true;
-    case GL_COLOR_CLEAR_VALUE: {
-        /* Stored unclamped; read back clamped while fragment colours are clamped (Mesa's get.c). */
-        GLfloat c[4];
-        for (int i = 0; i < 4; i++) {
-            c[i] = ctx->clear.color[i];
-            if (fragment_colors_clamped(ctx))
-                c[i] = c[i] > 0.0f ? (c[i] < 1.0f ? c[i] : 1.0f) : 0.0f;
-        }
-        put_floats(s, KIND_SCALED, 4, c);
-        return true;
-    }
+    case GL_COLOR_CLEAR_VALUE:   put_color(ctx, s, ctx->clear.color); return true;
     case GL_DEPTH_CLEAR_VALUE:
         s->kind = KIND_SCALED;
         s->count = 1;
@@ -218,6 +237,7 @@ static bool fetch_state(const struct gl_context *ctx, GLenum pname, struct state
     case GL_MAX_CLIENT_ATTRIB_STACK_DEPTH: put_int(s, MYGL_MAX_CLIENT_ATTRIB_STACK_DEPTH); return true;
     case GL_MAX_NAME_STACK_DEPTH:    put_int(s, MYGL_MAX_NAME_STACK_DEPTH); return true;
     case GL_CLIENT_ATTRIB_STACK_DEPTH: put_int(s, ctx->client_attrib.depth); return true;
+    case GL_ATTRIB_STACK_DEPTH:      put_int(s, ctx->attrib.depth); return true;
 
     /* Display lists */
     case GL_LIST_INDEX:      put_int(s, ctx->dlist.compiling ? (GLint)ctx->dlist.name : 0); return true;
@@ -268,28 +288,30 @@ static bool fetch_state(const struct gl_context *ctx, GLenum pname, struct state
     case GL_ALPHA_TEST_REF:      put_floats(s, KIND_SCALED, 1, &ctx->ops.alpha_ref); return true;
     case GL_STENCIL_TEST:        put_int(s, ctx->ops.stencil_test); return true;
     case GL_STENCIL_FUNC:        put_int(s, (GLint)ctx->ops.stencil[0].func); return true;
-    case GL_STENCIL_REF:         put_int(s, ctx->ops.stencil[0].ref); return true;
-    case GL_STENCIL_VALUE_MASK:  put_int(s, (GLint)ctx->ops.stencil[0].value_mask); return true;
-    case GL_STENCIL_WRITEMASK:   put_int(s, (GLint)ctx->ops.stencil[0].write_mask); return true;
+    case GL_STENCIL_REF:         put_int(s, stencil_ref(ctx, ctx->ops.stencil[0].ref)); return true;
+    case GL_STENCIL_VALUE_MASK:  put_uint(s, ctx->ops.stencil[0].value_mask); return true;
+    case GL_STENCIL_WRITEMASK:   put_uint(s, ctx->ops.stencil[0].write_mask); return true;
     case GL_STENCIL_FAIL:        put_int(s, (GLint)ctx->ops.stencil[0].fail); return true;
     case GL_STENCIL_PASS_DEPTH_FAIL: put_int(s, (GLint)ctx->ops.stencil[0].zfail); return true;
     case GL_STENCIL_PASS_DEPTH_PASS: put_int(s, (GLint)ctx->ops.stencil[0].zpass); return true;
     case GL_STENCIL_BACK_FUNC:   put_int(s, (GLint)ctx->ops.stencil[1].func); return true;
-    case GL_STENCIL_BACK_REF:    put_int(s, ctx->ops.stencil[1].ref); return true;
-    case GL_STENCIL_BACK_VALUE_MASK: put_int(s, (GLint)ctx->ops.stencil[1].value_mask); return true;
-    case GL_STENCIL_BACK_WRITEMASK:  put_int(s, (GLint)ctx->ops.stencil[1].write_mask); return true;
+    case GL_STENCIL_BACK_REF:    put_int(s, stencil_ref(ctx, ctx->ops.stencil[1].ref)); return true;
+    case GL_STENCIL_BACK_VALUE_MASK: put_uint(s, ctx->ops.stencil[1].value_mask); return true;
+    case GL_STENCIL_BACK_WRITEMASK:  put_uint(s, ctx->ops.stencil[1].write_mask); return true;
     case GL_STENCIL_BACK_FAIL:   put_int(s, (GLint)ctx->ops.stencil[1].fail); return true;
     case GL_STENCIL_BACK_PASS_DEPTH_FAIL: put_int(s, (GLint)ctx->ops.stencil[1].zfail); return true;
     case GL_STENCIL_BACK_PASS_DEPTH_PASS: put_int(s, (GLint)ctx->ops.stencil[1].zpass); return true;
     case GL_STENCIL_CLEAR_VALUE: put_int(s, ctx->ops.clear_stencil); return true;
     case GL_BLEND:               put_int(s, ctx->ops.blend); return true;
+    case GL_BLEND_SRC:           /* GL 1.1's name: the RGB factor */
     case GL_BLEND_SRC_RGB:       put_int(s, (GLint)ctx->ops.blend_src_rgb); return true;
+    case GL_BLEND_DST:
     case GL_BLEND_DST_RGB:       put_int(s, (GLint)ctx->ops.blend_dst_rgb); return true;
     case GL_BLEND_SRC_ALPHA:     put_int(s, (GLint)ctx->ops.blend_src_a); return true;
     case GL_BLEND_DST_ALPHA:     put_int(s, (GLint)ctx->ops.blend_dst_a); return true;
     case GL_BLEND_EQUATION:      put_int(s, (GLint)ctx->ops.blend_eq_rgb); return true;
     case GL_BLEND_EQUATION_ALPHA: put_int(s, (GLint)ctx->ops.blend_eq_a); return true;
-    case GL_BLEND_COLOR:         put_floats(s, KIND_SCALED, 4, ctx->ops.blend_color); return true;
+    case GL_BLEND_COLOR:         put_color(ctx, s, ctx->ops.blend_color); return true;   /* measured */
     case GL_COLOR_LOGIC_OP:      put_int(s, ctx->ops.color_logic_op); return true;
     case GL_INDEX_LOGIC_OP:      put_int(s, ctx->ops.index_logic_op); return true;
     case GL_LOGIC_OP_MODE:       put_int(s, (GLint)ctx->ops.logic_op); return true;
@@ -311,6 +333,7 @@ static bool fetch_state(const struct gl_context *ctx, GLenum pname, struct state
     case GL_CURRENT_RASTER_POSITION: put_floats(s, KIND_FLOAT, 4, ctx->ops.raster.win); return true;
     case GL_CURRENT_RASTER_POSITION_VALID: put_int(s, ctx->ops.raster.valid); return true;
     case GL_CURRENT_RASTER_COLOR: put_floats(s, KIND_SCALED, 4, ctx->ops.raster.color); return true;
+    case GL_CURRENT_RASTER_INDEX: put_floats(s, KIND_FLOAT, 1, &ctx->ops.raster.index); return true;
     case GL_CURRENT_RASTER_DISTANCE: put_floats(s, KIND_FLOAT, 1, &ctx->ops.raster.distance); return true;
     case GL_CURRENT_RASTER_TEXTURE_COORDS:
         put_floats(s, KIND_FLOAT, 4, ctx->ops.raster.texcoord[ctx->transform.active_texture]); return true;
@@ -395,6 +418,14 @@ static bool get_values(GLenum pname, const void *params, struct state_values *s)
     GET_CONTEXT_OR(ctx, false);
     if (!context_outside_begin_end(ctx))
         return false;
+    switch (pname) {
+    case GL_CURRENT_COLOR: case GL_CURRENT_SECONDARY_COLOR: case GL_CURRENT_INDEX: case GL_CURRENT_NORMAL:
+    case GL_CURRENT_TEXTURE_COORDS: case GL_CURRENT_FOG_COORD: case GL_EDGE_FLAG:
+        attrib_stack_flush_current(ctx);   /* Mesa flushes its vbo's current values for these */
+        break;
+    default:
+        break;
+    }
     if (!fetch_state(ctx, pname, s)) {
         gl_error(ctx, GL_INVALID_ENUM);
         return false;

@@ -13,7 +13,9 @@ void misc_state_init(struct misc_state *m)
     m->draw_buffer = GL_FRONT;
     m->read_buffer = GL_FRONT;
     m->sample_coverage_value = 1.0f;
-    m->sample_coverage_invert = GL_FALSE;
+    m->sample_coverage_invert = false;
+    m->multisample = true;
+    m->sample_alpha_to_coverage = m->sample_alpha_to_one = m->sample_coverage = false;
 }
 
 GLAPI void GLAPIENTRY glHint(GLenum target, GLenum mode)
@@ -122,7 +124,20 @@ GLAPI void GLAPIENTRY glSampleCoverage(GLclampf value, GLboolean invert)
 {
     GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     ctx->misc.sample_coverage_value = value > 0.0f ? (value < 1.0f ? value : 1.0f) : 0.0f;
-    ctx->misc.sample_coverage_invert = invert ? GL_TRUE : GL_FALSE;
+    ctx->misc.sample_coverage_invert = invert != GL_FALSE;
+}
+
+bool *misc_state_capability(struct gl_context *ctx, GLenum cap)
+{
+    struct misc_state *m = &ctx->misc;
+    switch (cap) {
+    case GL_MULTISAMPLE:              return &m->multisample;
+    case GL_SAMPLE_ALPHA_TO_COVERAGE: return &m->sample_alpha_to_coverage;
+    case GL_SAMPLE_ALPHA_TO_ONE:      return &m->sample_alpha_to_one;
+    case GL_SAMPLE_COVERAGE:          return &m->sample_coverage;
+    case GL_SAMPLE_COVERAGE_INVERT:   return &m->sample_coverage_invert;
+    default:                          return NULL;
+    }
 }
 
 bool misc_state_get(const struct gl_context *ctx, GLenum pname, GLdouble *value, int *count)
@@ -143,6 +158,10 @@ bool misc_state_get(const struct gl_context *ctx, GLenum pname, GLdouble *value,
     case GL_READ_BUFFER:                 *value = m->read_buffer; return true;
     case GL_SAMPLE_COVERAGE_VALUE:       *value = m->sample_coverage_value; return true;
     case GL_SAMPLE_COVERAGE_INVERT:      *value = m->sample_coverage_invert; return true;
+    case GL_MULTISAMPLE:                 *value = m->multisample; return true;
+    case GL_SAMPLE_ALPHA_TO_COVERAGE:    *value = m->sample_alpha_to_coverage; return true;
+    case GL_SAMPLE_ALPHA_TO_ONE:         *value = m->sample_alpha_to_one; return true;
+    case GL_SAMPLE_COVERAGE:             *value = m->sample_coverage; return true;
     case GL_SAMPLE_BUFFERS:              *value = 0; return true;
     case GL_SAMPLES:                     *value = 0; return true;
     default:                             return false;

@@ -17,7 +17,10 @@ struct misc_state {
     GLenum draw_buffer;            /* GL_FRONT by default; GL_NONE disables colour writes */
     GLenum read_buffer;
     GLfloat sample_coverage_value;
-    GLboolean sample_coverage_invert;
+    bool sample_coverage_invert;   /* also a glEnable capability in Mesa (measured) */
+    /* GL_MULTISAMPLE (on by default), GL_SAMPLE_ALPHA_TO_COVERAGE, GL_SAMPLE_ALPHA_TO_ONE,
+     * GL_SAMPLE_COVERAGE: stored; they change nothing on a single-sampled OSMesa buffer. */
+    bool multisample, sample_alpha_to_coverage, sample_alpha_to_one, sample_coverage;
 };
 
 struct gl_context;
@@ -26,5 +29,8 @@ void misc_state_init(struct misc_state *m);
 
 /* Queries of this area for glGet*; false when pname is not one of them. */
 bool misc_state_get(const struct gl_context *ctx, GLenum pname, GLdouble *value, int *count);
+
+/* The glEnable flag of a multisample capability, or NULL. */
+bool *misc_state_capability(struct gl_context *ctx, GLenum cap);
 
 #endif

@@ -98,6 +98,7 @@ void immediate_flush(struct gl_context *ctx)
     ctx->draw.uniform_attribs = ATTRIB_ALL & ~im->per_vertex_attribs;
     draw_prims(ctx, im->verts, im->count, im->prims, im->prim_count);
     ctx->draw.indexed = false;
+    attrib_stack_flush_current(ctx);   /* Mesa's vbo flush copies the current values too */
     im->per_vertex_attribs = 0;
     im->prim_count = 0;
     im->count = 0;
