@@ -7,6 +7,7 @@
 #include "pixel/pixel_path.h"
 #include "framebuffer/read_pixels.h"
 
+#include <math.h>
 #include <string.h>
 
 static int format_components(GLenum format)
@@ -76,6 +77,40 @@ static bool is_pixel_type(GLenum type)
     }
 }
 
+/* One pixel with colour scale/bias or GL_MAP_COLOR on: Mesa's float path (_mesa_readpixels): the
+ * stored byte / 255, then the transfer operations; measured against OSMesa: GL_FLOAT reads keep the
+ * result unclamped unless the format has luminance (then every channel is clamped, luminance being
+ * R + G + B of the clamped channels, clamped), and bytes are v * 255 of the clamped value rounded half
+ * to even. */
+static void read_transferred(const struct gl_context *ctx, const unsigned char *px, const int ch[4], int comps,
+                             GLenum type, unsigned char *dst)
+{
+    float rgba[4];
+    for (int k = 0; k < 4; k++)
+        rgba[k] = (float)px[k] * (1.0f / 255.0f);
+    pixel_transfer_rgba(ctx, rgba, 1);
+    bool luminance = false;
+    for (int c = 0; c < comps; c++)
+        luminance = luminance || ch[c] == 4;
+    float clamped[4];
+    for (int k = 0; k < 4; k++)
+        clamped[k] = rgba[k] > 0.0f ? (rgba[k] < 1.0f ? rgba[k] : 1.0f) : 0.0f;
+    for (int c = 0; c < comps; c++) {
+        float v;
+        if (ch[c] == 4) {
+            v = clamped[0] + clamped[1] + clamped[2];
+            if (v > 1.0f)
+                v = 1.0f;
+        } else {
+            v = type == GL_FLOAT && !luminance ? rgba[ch[c]] : clamped[ch[c]];
+        }
+        if (type == GL_UNSIGNED_BYTE)
+            dst[c] = (unsigned char)rintf(v * 255.0f);
+        else
+            memcpy(dst + (size_t)c * 4, &v, 4);
+    }
+}
+
 GLAPI void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format,
                                    GLenum type, GLvoid *pixels)
 {
@@ -131,6 +166,7 @@ GLAPI void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei heig
 
     int ch[4];
     format_channels(format, ch);
+    const bool transfer = pixel_transfer_active(ctx);
     const struct framebuffer *fb = &ctx->fb;
     for (int j = 0; j < height; j++) {
         const int gy = y + j;
@@ -144,6 +180,10 @@ GLAPI void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei heig
                 continue;
             const unsigned char *px = src_row + (size_t)gx * 4;
             unsigned char *dst = dst_row + (size_t)i * bpp;
+            if (transfer) {
+                read_transferred(ctx, px, ch, comps, type, dst);
+                continue;
+            }
             for (int c = 0; c < comps; c++) {
                 const bool lum = ch[c] == 4;
                 if (type == GL_UNSIGNED_BYTE) {
