@@ -8,7 +8,8 @@
  * glGetIntegerv/glGetFloatv and glIsEnabled, the lights, materials, texture environments, texgen
  * planes, clip planes, texture parameters and the polygon stipple, and a hash of a rendered image.
  * Part 2: errors and special cases (overflow, underflow, inside glBegin/glEnd, display lists,
- * eye-space restores, a texture deleted while its binding is pushed).
+ * eye-space restores, a texture deleted while its binding is pushed), and colour reads under pixel
+ * transfer (part 1 hashes its images that way).
  *
  * Part 1 is built only with -DATTRIB_SEEDS=<n> (n = 160 is the intended run) because it still finds
  * differences (75 of 160 seeds, 194 of 94565 lines at the time of writing): current attributes that
@@ -364,6 +365,31 @@ static void special_cases(void *buf)
     glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, &wrap);
     printf(" unit1 binding %d wrap %x is texture 2: %d err %x\n", b, wrap, glIsTexture(2), glGetError());
     cases++;
+
+    /* The image hashes of part 1 are read back under random pixel-transfer state: colour reads with
+     * scale/bias in every format and type the hashes could meet. */
+    static unsigned char img[W * H * 4], out[W * H * 16];
+    for (size_t i = 0; i < sizeof(img); i++)
+        img[i] = (unsigned char)(i * 7 + i / 256);
+    glPixelTransferf(GL_RED_SCALE, 1.0f);
+    glDrawPixels(W, H, GL_RGBA, GL_UNSIGNED_BYTE, img);
+    static const float scales[] = { 0.5f, 1.25f, 0.3f, 2.0f, -1.0f }, biases[] = { 0.0f, 0.1f, -0.25f, 0.33f };
+    static const GLenum formats[] = { GL_RGBA, GL_RGB, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_RED, GL_ALPHA };
+    for (int sc = 0; sc < 5; sc++)
+        for (int bi = 0; bi < 4; bi++) {
+            glPixelTransferf(GL_RED_SCALE, scales[sc]);
+            glPixelTransferf(GL_GREEN_BIAS, biases[bi]);
+            glPixelTransferf(GL_BLUE_SCALE, scales[(sc + 1) % 5]);
+            glPixelTransferf(GL_ALPHA_BIAS, biases[(bi + 1) % 4]);
+            for (int f = 0; f < 6; f++)
+                for (int t = 0; t < 2; t++) {
+                    memset(out, 0, sizeof(out));
+                    glReadPixels(0, 0, W, H, formats[f], t ? GL_FLOAT : GL_UNSIGNED_BYTE, out);
+                    printf("transfer read scale %d bias %d format %04x %s: %016llx err %x\n", sc, bi, formats[f],
+                           t ? "float" : "ubyte", (unsigned long long)fnv1a(out, sizeof(out)), glGetError());
+                    cases++;
+                }
+        }
     OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
     OSMesaDestroyContext(c);
 }
