@@ -12,10 +12,10 @@
  * transfer (part 1 hashes its images that way).
  *
  * Part 1 is built only with -DATTRIB_SEEDS=<n> (n = 160 is the intended run) because it still finds
- * differences (75 of 160 seeds, 194 of 94565 lines at the time of writing): current attributes that
- * OSMesa's pop leaves in place after long sequences (its vbo keeps them past FLUSH_CURRENT), groups
+ * differences (53 of 160 seeds, 159 of about 94600 lines at the time of writing): current attributes
+ * that OSMesa's pop leaves in place after long sequences (its vbo keeps them past FLUSH_CURRENT), groups
  * changed and changed back (Mesa flags the setter, mygl compares values), materials under colour
- * material, and images rendered under random state with identical state dumps.  The registered test
+ * material, and 8 images rendered under random state with identical state dumps.  The registered test
  * (attrib_vs_osmesa) runs part 2.
  */
 #define _POSIX_C_SOURCE 200809L
