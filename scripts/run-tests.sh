@@ -85,18 +85,18 @@ TREE_ENV+=("LSAN_OPTIONS=suppressions=$LOG_DIR/lsan.supp:print_suppressions=0")
 run_tree build-asan -DMYGL_SANITIZE=ON
 
 # ThreadSanitizer: contexts rendering on several threads at once (tests/threads).  Only mygl's build of
-# the test runs under TSan: the OSMesa-linked tests would run Mesa's uninstrumented threads.
+# the tests run under TSan: the OSMesa-linked tests would run Mesa's uninstrumented threads.
 echo
-echo "=== build-tsan: threads_concurrent under ThreadSanitizer ==="
+echo "=== build-tsan: threads_concurrent and raster_threads under ThreadSanitizer ==="
 if cmake -S "$REPO_ROOT" -B "$REPO_ROOT/build-tsan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
      -DCMAKE_C_FLAGS=-fsanitize=thread -DCMAKE_CXX_FLAGS=-fsanitize=thread \
      -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread -DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=thread \
      -DMYGL_LIBFUZZER=OFF -DMYGL_DROPIN=OFF >"$LOG_DIR/build-tsan.configure.log" 2>&1 \
-   && cmake --build "$REPO_ROOT/build-tsan" --target threads_concurrent_mygl >"$LOG_DIR/build-tsan.build.log" 2>&1 \
-   && TSAN_OPTIONS=halt_on_error=1 ctest --test-dir "$REPO_ROOT/build-tsan" -R '^threads_concurrent$' --output-on-failure; then
-  SUMMARY+=("build-tsan: PASS (threads_concurrent)")
+   && cmake --build "$REPO_ROOT/build-tsan" --target threads_concurrent_mygl raster_threads_mygl >"$LOG_DIR/build-tsan.build.log" 2>&1 \
+   && TSAN_OPTIONS=halt_on_error=1 ctest --test-dir "$REPO_ROOT/build-tsan" -R '^(threads_concurrent|raster_threads)$' --output-on-failure; then
+  SUMMARY+=("build-tsan: PASS (threads_concurrent, raster_threads)")
 else
-  SUMMARY+=("build-tsan: FAIL (threads_concurrent under TSan; logs in $LOG_DIR)")
+  SUMMARY+=("build-tsan: FAIL (threads_concurrent or raster_threads under TSan; logs in $LOG_DIR)")
   FAILED=1
 fi
 

@@ -18,5 +18,7 @@
 #define MYGL_MAX_VIEWPORT_DIM           16384
 #define MYGL_MAX_FRAMEBUFFER_DIM        16384   /* OSMESA_MAX_WIDTH / OSMESA_MAX_HEIGHT */
 #define MYGL_SUBPIXEL_BITS              8
+/* Not a GL limit: the most rasterizer threads a context starts (MYGL_NUM_THREADS is clamped to it). */
+#define MYGL_MAX_RASTER_THREADS         16
 
 #endif

@@ -17,13 +17,15 @@ if(TARGET scene-runner-mygl AND TARGET mygl-compare)
       COMMAND ${CMAKE_COMMAND} -DRUNNER=$<TARGET_FILE:scene-runner-mygl> -DCOMPARE=$<TARGET_FILE:mygl-compare>
               -DSCENE=${_name} -DREFERENCE=${_refs}/${_name}.png -DOUTDIR=${_out}/mygl
               -P ${CMAKE_CURRENT_SOURCE_DIR}/check_scene.cmake)
-    set_tests_properties(scene_${_name} PROPERTIES ENVIRONMENT ${_env} LABELS "scenes;mygl")
-    # The same scene on the scalar reference kernels (MYGL_SIMD=0, rasterize/span_kernels.h).
+    # Three rasterizer threads whatever the machine (rasterize/raster_threads.h): the threaded path
+    # must give the reference's pixels too.
+    set_tests_properties(scene_${_name} PROPERTIES ENVIRONMENT "${_env};MYGL_NUM_THREADS=3" LABELS "scenes;mygl")
+    # The same scene on the scalar reference kernels (MYGL_SIMD=0, rasterize/span_kernels.h), one thread.
     add_test(NAME scene_scalar_${_name}
       COMMAND ${CMAKE_COMMAND} -DRUNNER=$<TARGET_FILE:scene-runner-mygl> -DCOMPARE=$<TARGET_FILE:mygl-compare>
               -DSCENE=${_name} -DREFERENCE=${_refs}/${_name}.png -DOUTDIR=${_out}/mygl-scalar
               -P ${CMAKE_CURRENT_SOURCE_DIR}/check_scene.cmake)
-    set_tests_properties(scene_scalar_${_name} PROPERTIES ENVIRONMENT "${_env};MYGL_SIMD=0"
+    set_tests_properties(scene_scalar_${_name} PROPERTIES ENVIRONMENT "${_env};MYGL_SIMD=0;MYGL_NUM_THREADS=1"
                          LABELS "scenes;mygl;scalar")
   endforeach()
   # The mygl runner must run on libmygl alone: no Mesa libGL, libOSMesa or libGLU anywhere in its closure.

@@ -1,6 +1,7 @@
 /* context.c — creating a context with OSMesa's default state, and destroying it. */
 #include "context/context.h"
 #include "rasterize/span_kernels.h"
+#include "rasterize/raster_threads.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -38,6 +39,7 @@ struct gl_context *context_create(struct gl_context *share)
         return NULL;
     ctx->span = calloc(1, sizeof(*ctx->span));   /* eval starts NULL (rasterize/span.h) */
     span_kernels_init();
+    ctx->raster_threads = raster_threads_configured();
     if (!ctx->span || !dlist_init(&ctx->dlist, share ? &share->dlist : NULL)) {
         free(ctx->span);
         free(ctx);
@@ -100,6 +102,7 @@ void context_destroy(struct gl_context *ctx)
     queries_free(&ctx->queries);
     framebuffer_free(&ctx->fb);
     free(ctx->osmesa.depth_copy);
+    raster_pool_destroy(ctx->raster_pool);
     free(ctx->span);
     free(ctx);
 }

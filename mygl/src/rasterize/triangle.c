@@ -19,6 +19,7 @@
 #include "fragment/fragment.h"
 #include "rasterize/polygon_offset.h"
 #include "rasterize/span_kernels.h"
+#include "rasterize/raster_threads.h"
 
 #include <math.h>
 #include <stdint.h>
@@ -164,9 +165,9 @@ static float tri_eval(const void *data, int slot, int x, int y)
  *   3. 1/w and the active varyings (only the slots of ctx->draw.vary_mask), perspective-divided;
  *   4. fragment_process_span() for the remaining stages.
  * The per-pixel loops are span_kernels.h's (scalar reference or SIMD, identical bits). */
-static void shade_run(struct gl_context *ctx, const struct tri_shader *ts, bool front, int y, int x0, int x1)
+static void shade_run(struct gl_context *ctx, struct span *sp, const struct tri_shader *ts, bool front, int y, int x0,
+                      int x1)
 {
-    struct span *sp = ctx->span;
     const float fy = (float)y;
     const bool early = fragment_early_depth_ok(ctx);
     for (int start = x0; start <= x1; start += SPAN_MAX) {
@@ -202,6 +203,63 @@ static void shade_run(struct gl_context *ctx, const struct tri_shader *ts, bool 
         sp->eval = NULL;   /* the evaluator points into this triangle's setup: never let it outlive it */
         sp->eval_data = NULL;
     }
+}
+
+/* One triangle's rows after setup: what every worker needs to shade its share. */
+struct tri_rows {
+    struct gl_context *ctx;
+    const struct tri_shader *ts;
+    const struct edge *e;          /* the three edges */
+    bool front;
+    int64_t px0, px1, py0, py1;    /* the bounding box, clipped to the framebuffer */
+};
+
+/* Shade rows y0..y1 (inside the bounding box) with span sp.  The edge bounds are exact integers, so
+ * starting the stepping at y0 gives the same runs as stepping there from the first row. */
+static void tri_rows_shade(const struct tri_rows *t, struct span *sp, int64_t y0, int64_t y1)
+{
+    struct edge_step es[3];
+    for (int i = 0; i < 3; i++)
+        edge_step_init(&es[i], &t->e[i], y0);
+    for (int64_t y = y0; y <= y1; y++) {
+        int64_t lo = t->px0, hi = t->px1;
+        for (int i = 0; i < 3; i++) {
+            edge_step_bound(&es[i], &lo, &hi);
+            edge_step_next(&es[i]);
+        }
+        if (lo <= hi)
+            shade_run(t->ctx, sp, t->ts, t->front, (int)y, (int)lo, (int)hi);
+    }
+}
+
+/* Rows are dealt out in bands of TRI_BAND_ROWS, band b to worker b % workers: each framebuffer row
+ * belongs to one worker, so the pixels and the order in which each is written do not depend on the
+ * thread count.  A band is an even number of rows, keeping each 2x2 quad's two rows together. */
+enum { TRI_BAND_ROWS = 8, TRI_PARALLEL_MIN_PIXELS = 4096 };
+
+static void tri_rows_worker(void *arg, int worker, int workers, struct span *sp)
+{
+    const struct tri_rows *t = arg;
+    const int64_t first = t->py0 - (t->py0 % TRI_BAND_ROWS);   /* bands are aligned to framebuffer rows */
+    for (int64_t b = first + (int64_t)worker * TRI_BAND_ROWS; b <= t->py1; b += (int64_t)workers * TRI_BAND_ROWS) {
+        const int64_t y0 = b < t->py0 ? t->py0 : b;
+        const int64_t y1 = b + TRI_BAND_ROWS - 1 < t->py1 ? b + TRI_BAND_ROWS - 1 : t->py1;
+        tri_rows_shade(t, sp, y0, y1);
+    }
+}
+
+/* The pool to spread a triangle over, or NULL to shade it on this thread: small triangles are not
+ * worth a fork-join, and an active occlusion query counts into one shared total. */
+static struct raster_pool *tri_pool(struct gl_context *ctx, int64_t width, int64_t height)
+{
+    if (ctx->raster_threads < 2 || height <= TRI_BAND_ROWS || width * height < TRI_PARALLEL_MIN_PIXELS ||
+        ctx->queries.active)
+        return NULL;
+    if (!ctx->raster_pool_tried) {
+        ctx->raster_pool_tried = true;
+        ctx->raster_pool = raster_pool_create(ctx->raster_threads);
+    }
+    return ctx->raster_pool;
 }
 
 static bool is_front(const struct gl_context *ctx, bool ccw)
@@ -322,16 +380,10 @@ void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const stru
         }
     }
 
-    struct edge_step es[3];
-    for (int i = 0; i < 3; i++)
-        edge_step_init(&es[i], &e[i], py0);
-    for (int64_t y = py0; y <= py1; y++) {
-        int64_t lo = px0, hi = px1;
-        for (int i = 0; i < 3; i++) {
-            edge_step_bound(&es[i], &lo, &hi);
-            edge_step_next(&es[i]);
-        }
-        if (lo <= hi)
-            shade_run(ctx, &ts, front, (int)y, (int)lo, (int)hi);
-    }
+    const struct tri_rows rows = { ctx, &ts, e, front, px0, px1, py0, py1 };
+    struct raster_pool *pool = tri_pool(ctx, px1 - px0 + 1, py1 - py0 + 1);
+    if (pool)
+        raster_pool_run(pool, tri_rows_worker, (void *)&rows, ctx->span);
+    else
+        tri_rows_shade(&rows, ctx->span, py0, py1);
 }
