@@ -72,6 +72,9 @@ static inline void store_live4(uint8_t *live, __m128i mask)
     memcpy(live, &w, 4);
 }
 
+/* Bits set in a 4-bit movemask (__builtin_popcount is a libgcc call without -mpopcnt). */
+static const unsigned char live_count4[16] = { 0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4 };
+
 int span_depth_test_sse2(unsigned func, bool z16, bool zwrite, const float *z, uint32_t *zrow, uint8_t *live, int n)
 {
     func &= 7u;
@@ -106,7 +109,7 @@ int span_depth_test_sse2(unsigned func, bool z16, bool zwrite, const float *z, u
             _mm_storeu_si128((__m128i *)(zrow + i),
                              _mm_or_si128(_mm_and_si128(pass, v), _mm_andnot_si128(pass, s)));
         store_live4(live + i, pass);
-        left += __builtin_popcount((unsigned)_mm_movemask_ps(_mm_castsi128_ps(pass)));
+        left += live_count4[_mm_movemask_ps(_mm_castsi128_ps(pass))];
     }
     if (i < n)
         left += span_depth_test_scalar(func, z16, zwrite, z + i, zrow + i, live + i, n - i);

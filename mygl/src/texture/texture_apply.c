@@ -93,11 +93,16 @@ static void combine(GLenum mode, GLenum base, const float cc[4], const float ct[
 
 void fragment_texture(struct gl_context *ctx, struct span *sp)
 {
+    const unsigned all_units = ((VARYMASK_TEX0 << MYGL_MAX_TEXTURE_UNITS) - 1u) & ~(VARYMASK_TEX0 - 1u);
+    if (!(sp->vary_mask & all_units))   /* no texture coordinates: texturing is off for this draw */
+        return;
     for (int u = 0; u < MYGL_MAX_TEXTURE_UNITS; u++) {
+        if (!(sp->vary_mask & (VARYMASK_TEX0 << u)))
+            continue;
         const struct texture_unit *unit = &ctx->texture.unit[u];
         int dims;
         const struct texture_object *t = texture_unit_current(unit, &dims);
-        if (!t || !(sp->vary_mask & (VARYMASK_TEX0 << u)))
+        if (!t)
             continue;
         struct sampler smp;
         sampler_init(&smp, t, dims, unit->lod_bias);
