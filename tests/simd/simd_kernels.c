@@ -1,6 +1,6 @@
-/* simd_kernels: every SIMD span kernel must give the scalar reference's bits, on random inputs mixed
- * with special values (0, -0, 1, values just around 1 and 0.5/255 steps, huge, inf, NaN), every span
- * length 0..SPAN_MAX and every depth function and format. */
+/* simd_kernels: every SIMD span kernel (SSE2, and AVX2 where the CPU has it) must give the scalar
+ * reference's bits, on random inputs mixed with special values (0, -0, 1, values just around 1 and
+ * 0.5/255 steps, huge, inf, NaN), every span length 0..SPAN_MAX and every depth function and format. */
 #include "rasterize/span_kernels.h"
 
 #include <math.h>
@@ -46,13 +46,24 @@ static bool same_floats(const float *a, const float *b, int n)
 }
 
 static int failures;
-static void check(bool ok, const char *what, int n, int iter)
+static void check(bool ok, const char *set, const char *what, int n, int iter)
 {
     if (!ok && failures++ < 20)
-        fprintf(stderr, "MISMATCH %s n=%d iter=%d\n", what, n, iter);
+        fprintf(stderr, "MISMATCH %s %s n=%d iter=%d\n", set, what, n, iter);
 }
 
-int main(void)
+/* One set of SIMD kernels under test. */
+struct kernels {
+    const char *name;
+    void (*eval_z)(float, float, float, float, int, int, bool, float, float *);
+    void (*eval_rw)(float, float, float, float, int, int, float *);
+    void (*eval_attr)(float, float, float, float, int, int, const float *, float *);
+    int (*depth_test)(unsigned, bool, bool, const float *, uint32_t *, uint8_t *, int);
+    void (*to_rgba8)(const float *, const float *, const float *, const float *, int, uint8_t *);
+    void (*store_rgba8)(const uint8_t *, const uint8_t *, int, uint8_t *);
+};
+
+static long compare(const struct kernels *k)
 {
     static float z1[N + PAD], z2[N + PAD], rw[N + PAD], a1[N + PAD], a2[N + PAD], c[4][N + PAD];
     static uint32_t zr1[N], zr2[N];
@@ -67,16 +78,16 @@ int main(void)
         const float off = rndf() * 0.01f;
 
         span_eval_z_scalar(a0, dadx, dady, fy, x0, n, offset, off, z1);
-        span_eval_z_sse2(a0, dadx, dady, fy, x0, n, offset, off, z2);
-        check(memcmp(z1, z2, sizeof(float) * n) == 0, "eval_z", n, iter);
+        k->eval_z(a0, dadx, dady, fy, x0, n, offset, off, z2);
+        check(memcmp(z1, z2, sizeof(float) * n) == 0, k->name, "eval_z", n, iter);
         span_eval_rw_scalar(a0, dadx, dady, fy, x0, n, a1);
-        span_eval_rw_sse2(a0, dadx, dady, fy, x0, n, a2);
-        check(memcmp(a1, a2, sizeof(float) * n) == 0, "eval_rw", n, iter);
+        k->eval_rw(a0, dadx, dady, fy, x0, n, a2);
+        check(memcmp(a1, a2, sizeof(float) * n) == 0, k->name, "eval_rw", n, iter);
         for (int i = 0; i < N + PAD; i++)
             rw[i] = rndf();
         span_eval_attr_scalar(a0, dadx, dady, fy, x0, n, rw, a1);
-        span_eval_attr_sse2(a0, dadx, dady, fy, x0, n, rw, a2);
-        check(same_floats(a1, a2, n), "eval_attr", n, iter);
+        k->eval_attr(a0, dadx, dady, fy, x0, n, rw, a2);
+        check(same_floats(a1, a2, n), k->name, "eval_attr", n, iter);
 
         /* depth: z in [0, 1] as the span producers give it */
         for (int i = 0; i < N; i++) {
@@ -94,8 +105,9 @@ int main(void)
             l1[i] = l2[i] = (rnd() % 5) != 0;
         }
         const int k1 = span_depth_test_scalar(func, z16, zwrite, z1, zr1, l1, n);
-        const int k2 = span_depth_test_sse2(func, z16, zwrite, z1, zr2, l2, n);
-        check(k1 == k2 && memcmp(zr1, zr2, sizeof(zr1)) == 0 && memcmp(l1, l2, sizeof(l1)) == 0, "depth", n, iter);
+        const int k2 = k->depth_test(func, z16, zwrite, z1, zr2, l2, n);
+        check(k1 == k2 && memcmp(zr1, zr2, sizeof(zr1)) == 0 && memcmp(l1, l2, sizeof(l1)) == 0, k->name, "depth",
+              n, iter);
 
         for (int ch = 0; ch < 4; ch++)
             for (int i = 0; i < N + PAD; i++)
@@ -103,18 +115,33 @@ int main(void)
         memset(o1, 0xaa, sizeof(o1));
         memset(o2, 0xaa, sizeof(o2));
         span_to_rgba8_scalar(c[0], c[1], c[2], c[3], n, o1);
-        span_to_rgba8_sse2(c[0], c[1], c[2], c[3], n, o2);
-        check(memcmp(o1, o2, 4 * (size_t)n) == 0, "to_rgba8", n, iter);
+        k->to_rgba8(c[0], c[1], c[2], c[3], n, o2);
+        check(memcmp(o1, o2, 4 * (size_t)n) == 0, k->name, "to_rgba8", n, iter);
         for (int i = 0; i < 4 * N; i++)
             d1[i] = d2[i] = (uint8_t)rnd();
         for (int i = 0; i < N; i++)
             l1[i] = (rnd() % 3) != 0 || (iter & 1);
         span_store_rgba8_scalar(o1, l1, n, d1);
-        span_store_rgba8_sse2(o1, l1, n, d2);
-        check(memcmp(d1, d2, sizeof(d1)) == 0, "store_rgba8", n, iter);
-        check(span_any_live(l1, n) == (memchr(l1, 1, (size_t)n) != NULL), "any_live", n, iter);
+        k->store_rgba8(o1, l1, n, d2);
+        check(memcmp(d1, d2, sizeof(d1)) == 0, k->name, "store_rgba8", n, iter);
+        check(span_any_live(l1, n) == (memchr(l1, 1, (size_t)n) != NULL), k->name, "any_live", n, iter);
         checks += 7;
     }
+    return checks;
+}
+
+int main(void)
+{
+    static const struct kernels sse2 = { "sse2", span_eval_z_sse2, span_eval_rw_sse2, span_eval_attr_sse2,
+                                         span_depth_test_sse2, span_to_rgba8_sse2, span_store_rgba8_sse2 };
+    static const struct kernels avx2 = { "avx2", span_eval_z_avx2, span_eval_rw_avx2, span_eval_attr_avx2,
+                                         span_depth_test_avx2, span_to_rgba8_avx2, span_store_rgba8_avx2 };
+    long checks = compare(&sse2);
+    /* The AVX2 kernels can only run where the CPU has AVX2; say so when it does not. */
+    if (span_cpu_has_avx2())
+        checks += compare(&avx2);
+    else
+        printf("this CPU has no AVX2: only the SSE2 kernels were compared\n");
     printf("%ld kernel comparisons, %d mismatches\n", checks, failures);
     return failures != 0;
 }

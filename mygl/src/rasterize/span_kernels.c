@@ -22,16 +22,21 @@
 
 #if defined(__x86_64__) || defined(__SSE2__)
 #define HAVE_SSE2 1
-bool span_simd_enabled = true;
+int span_simd_level = SPAN_SSE2;
 #else
-bool span_simd_enabled = false;
+int span_simd_level = SPAN_SCALAR;
 #endif
 
 #ifdef HAVE_SSE2
 static void read_simd_setting(void)
 {
     const char *e = getenv("MYGL_SIMD");
-    span_simd_enabled = !(e && e[0] == '0' && e[1] == '\0');
+    if (e && strcmp(e, "0") == 0)
+        span_simd_level = SPAN_SCALAR;
+    else if (e && strcmp(e, "sse2") == 0)
+        span_simd_level = SPAN_SSE2;
+    else
+        span_simd_level = span_cpu_has_avx2() ? SPAN_AVX2 : SPAN_SSE2;
 }
 #endif
 

@@ -1,9 +1,11 @@
 /*
- * span_kernels.h — the per-pixel loops of the triangle and fragment paths, each in two versions that
- * give identical bits: a scalar reference (`_scalar`) and an SSE2 version (`_sse2`, x86-64 only) doing
- * exactly the same IEEE operations in the same order, lane by lane (mulps/addps/divps/cvtps2dq: never
- * rcpps, rsqrtps or FMA; the build has -ffp-contract=off).  tests/simd/ runs both on random inputs and
- * requires identical results; MYGL_SIMD=0 in the environment selects the scalar versions at run time.
+ * span_kernels.h — the per-pixel loops of the triangle and fragment paths, each in versions that give
+ * identical bits: a scalar reference (`_scalar`), an SSE2 version (`_sse2`, the x86-64 baseline) and an
+ * AVX2 version (`_avx2`, span_avx2.c, used when the CPU has AVX2), doing exactly the same IEEE
+ * operations in the same order, lane by lane (mulps/addps/divps/cvtps2dq: never rcpps, rsqrtps or FMA;
+ * the build has -ffp-contract=off).  tests/simd/ runs them on random inputs and requires identical
+ * results.  MYGL_SIMD in the environment picks at run time: 0 the scalar versions, sse2 the SSE2 ones,
+ * anything else (or unset) the widest the CPU has.
  *
  * The file is standalone (no GL headers) so that the test can compile it directly.
  *
@@ -15,21 +17,37 @@
 #include <stdbool.h>
 #include <stdint.h>
 
-/* true unless MYGL_SIMD=0 (read once, by span_kernels_init(); also false where SSE2 is absent). */
-extern bool span_simd_enabled;
+/* The AVX2 versions exist on x86-64 built by GCC or Clang (span_avx2.c); elsewhere, and for the masked
+ * store, which has no wider form, the _avx2 names are the SSE2 versions. */
+#if !(defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)))
+#define span_eval_z_avx2 span_eval_z_sse2
+#define span_eval_rw_avx2 span_eval_rw_sse2
+#define span_eval_attr_avx2 span_eval_attr_sse2
+#define span_depth_test_avx2 span_depth_test_sse2
+#define span_to_rgba8_avx2 span_to_rgba8_sse2
+#endif
+#define span_store_rgba8_avx2 span_store_rgba8_sse2
+
+/* The kernels in use: SPAN_SCALAR, SPAN_SSE2 or SPAN_AVX2 (set once, by span_kernels_init()). */
+enum { SPAN_SCALAR, SPAN_SSE2, SPAN_AVX2 };
+extern int span_simd_level;
 void span_kernels_init(void);
+bool span_cpu_has_avx2(void);
 
 /* z[i] = clamp01(plane(x0+i, fy) [+ off]); clamp01(v) = v > 0 ? (v < 1 ? v : 1) : 0. */
 void span_eval_z_scalar(float a0, float dadx, float dady, float fy, int x0, int n, bool offset, float off, float *z);
 void span_eval_z_sse2(float a0, float dadx, float dady, float fy, int x0, int n, bool offset, float off, float *z);
+void span_eval_z_avx2(float a0, float dadx, float dady, float fy, int x0, int n, bool offset, float off, float *z);
 
 /* rw[i] = 1 / plane(x0+i, fy). */
 void span_eval_rw_scalar(float a0, float dadx, float dady, float fy, int x0, int n, float *rw);
 void span_eval_rw_sse2(float a0, float dadx, float dady, float fy, int x0, int n, float *rw);
+void span_eval_rw_avx2(float a0, float dadx, float dady, float fy, int x0, int n, float *rw);
 
 /* dst[i] = plane(x0+i, fy) * rw[i]. */
 void span_eval_attr_scalar(float a0, float dadx, float dady, float fy, int x0, int n, const float *rw, float *dst);
 void span_eval_attr_sse2(float a0, float dadx, float dady, float fy, int x0, int n, const float *rw, float *dst);
+void span_eval_attr_avx2(float a0, float dadx, float dady, float fy, int x0, int n, const float *rw, float *dst);
 
 /* The depth test alone (no stencil) over live fragments: value = Z24 rne(z * 16777215) or Z16 (the low
  * 16 bits of z * (65535/65536) + 128); pass = value FUNC stored (func = GL_NEVER..GL_ALWAYS minus
@@ -37,11 +55,13 @@ void span_eval_attr_sse2(float a0, float dadx, float dady, float fy, int x0, int
  * Returns the number of live fragments left. */
 int span_depth_test_scalar(unsigned func, bool z16, bool zwrite, const float *z, uint32_t *zrow, uint8_t *live, int n);
 int span_depth_test_sse2(unsigned func, bool z16, bool zwrite, const float *z, uint32_t *zrow, uint8_t *live, int n);
+int span_depth_test_avx2(unsigned func, bool z16, bool zwrite, const float *z, uint32_t *zrow, uint8_t *live, int n);
 
 /* out[4i + ch] = unorm8(c[ch][i]) for all i: min(c, 1) * 255, round to nearest even, 0 when not > 0
  * (fragment.h's float_to_unorm8). */
 void span_to_rgba8_scalar(const float *r, const float *g, const float *b, const float *a, int n, uint8_t *out);
 void span_to_rgba8_sse2(const float *r, const float *g, const float *b, const float *a, int n, uint8_t *out);
+void span_to_rgba8_avx2(const float *r, const float *g, const float *b, const float *a, int n, uint8_t *out);
 
 /* dst pixel i = src pixel i (4 bytes) where live[i]. */
 void span_store_rgba8_scalar(const uint8_t *src, const uint8_t *live, int n, uint8_t *dst);
@@ -51,7 +71,8 @@ void span_store_rgba8_sse2(const uint8_t *src, const uint8_t *live, int n, uint8
 bool span_any_live(const uint8_t *live, int n);
 
 #if defined(__x86_64__) || defined(__SSE2__)
-#define SPAN_KERNEL(name) (span_simd_enabled ? name##_sse2 : name##_scalar)
+#define SPAN_KERNEL(name) \
+    (span_simd_level == SPAN_AVX2 ? name##_avx2 : span_simd_level == SPAN_SSE2 ? name##_sse2 : name##_scalar)
 #else
 #define SPAN_KERNEL(name) name##_scalar
 #endif
