@@ -12,6 +12,8 @@
 #include "vertex/vertex.h"
 
 #define SPAN_MAX 256
+/* The AVX2 span kernels round their scratch arrays up to groups of 8 (rasterize/span_kernels.h). */
+_Static_assert(SPAN_MAX % 8 == 0, "SPAN_MAX must be a multiple of 8");
 
 struct span {
     int x, y, count;             /* fragments (x .. x+count-1, y), y-down */

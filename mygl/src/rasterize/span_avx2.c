@@ -2,9 +2,10 @@
  * span_avx2.c — the AVX2 versions of the span kernels (span_kernels.h), chosen at run time when the CPU
  * has AVX2.  Eight lanes instead of the SSE2 version's four, with the same IEEE operations in the same
  * order as the scalar reference (vmulps/vaddps/vdivps/vcvtps2dq; no FMA: the functions are compiled for
- * "avx2" only, and the build has -ffp-contract=off).  Each kernel handles whole groups of 8 and leaves the
- * rest to its SSE2 version, so it reads and writes exactly what the SSE2 version does.  The masked store
- * has no wider form here: span_store_rgba8_avx2 is the SSE2 version.  tests/simd/ checks the bits
+ * "avx2" only, and the build has -ffp-contract=off).  The eval and conversion kernels work on whole
+ * groups of 8, reading and writing up to n rounded up to 8 in their scratch arrays (span_kernels.h); the
+ * depth test, which writes the depth buffer, finishes a span with a lane-masked load and store.  The
+ * masked store has no wider form here: span_store_rgba8_avx2 is the SSE2 version.  tests/simd/ checks the bits
  * against the scalar reference.
  */
 #include "rasterize/span_kernels.h"
@@ -41,38 +42,29 @@ AVX2_FN void span_eval_z_avx2(float a0, float dadx, float dady, float fy, int x0
 {
     const __m256 va0 = _mm256_set1_ps(a0), vdx = _mm256_set1_ps(dadx), vdy = _mm256_set1_ps(dady * fy);
     const __m256 voff = _mm256_set1_ps(off), zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f);
-    int i = 0;
-    for (; i + 8 <= n; i += 8) {
+    for (int i = 0; i < n; i += 8) {
         __m256 v = plane8(va0, vdx, vdy, x0 + i);
         if (offset)
             v = _mm256_add_ps(v, voff);
         /* vmaxps(v, 0) returns its second operand (+0) for NaN, -0 and negatives, like the SSE2 maxps. */
         _mm256_storeu_ps(z + i, _mm256_min_ps(_mm256_max_ps(v, zero), one));
     }
-    if (i < n)
-        span_eval_z_sse2(a0, dadx, dady, fy, x0 + i, n - i, offset, off, z + i);
 }
 
 AVX2_FN void span_eval_rw_avx2(float a0, float dadx, float dady, float fy, int x0, int n, float *rw)
 {
     const __m256 va0 = _mm256_set1_ps(a0), vdx = _mm256_set1_ps(dadx), vdy = _mm256_set1_ps(dady * fy);
     const __m256 one = _mm256_set1_ps(1.0f);
-    int i = 0;
-    for (; i + 8 <= n; i += 8)
+    for (int i = 0; i < n; i += 8)
         _mm256_storeu_ps(rw + i, _mm256_div_ps(one, plane8(va0, vdx, vdy, x0 + i)));
-    if (i < n)
-        span_eval_rw_sse2(a0, dadx, dady, fy, x0 + i, n - i, rw + i);
 }
 
 AVX2_FN void span_eval_attr_avx2(float a0, float dadx, float dady, float fy, int x0, int n, const float *rw,
                                  float *dst)
 {
     const __m256 va0 = _mm256_set1_ps(a0), vdx = _mm256_set1_ps(dadx), vdy = _mm256_set1_ps(dady * fy);
-    int i = 0;
-    for (; i + 8 <= n; i += 8)
+    for (int i = 0; i < n; i += 8)
         _mm256_storeu_ps(dst + i, _mm256_mul_ps(plane8(va0, vdx, vdy, x0 + i), _mm256_loadu_ps(rw + i)));
-    if (i < n)
-        span_eval_attr_sse2(a0, dadx, dady, fy, x0 + i, n - i, rw + i, dst + i);
 }
 
 /* live bytes (0 or 1) of eight fragments as lane masks, and back. */
@@ -90,43 +82,70 @@ AVX2_FN static inline void store_live8(uint8_t *live, __m256i mask)
     _mm_storel_epi64((__m128i *)(void *)live, bytes);
 }
 
-/* The depth test on whole groups of 8; func, z16 and zwrite are constants at each call site below,
- * so every combination gets its own loop without a branch on them inside. */
-AVX2_FN static inline __attribute__((always_inline)) int depth_groups8(unsigned func, bool z16, bool zwrite,
-                                                                        const float *z, uint32_t *zrow,
-                                                                        uint8_t *live, int groups)
+/* One group of 8 fragments of the depth test; `lanes` marks the fragments that exist (all of them but
+ * in a span's last, partial group), whose depth values are loaded and stored with lane masks so that
+ * nothing outside the span's row is touched.  Returns the surviving lanes. */
+AVX2_FN static inline __attribute__((always_inline)) __m256i depth_group8(unsigned func, bool z16, bool zwrite,
+                                                                           const float *z, uint32_t *zrow,
+                                                                           const uint8_t *live, __m256i lanes,
+                                                                           bool partial)
 {
-    const __m256i sign = _mm256_set1_epi32((int)0x80000000u), lo16 = _mm256_set1_epi32(0xffff);
-    const __m256i ones = _mm256_set1_epi32(-1);
-    const __m256 k24 = _mm256_set1_ps(16777215.0f), k16 = _mm256_set1_ps(65535.0f / 65536.0f);
-    const __m256 k128 = _mm256_set1_ps(128.0f);
-    int left = 0;
-    for (int g = 0, i = 0; g < groups; g++, i += 8) {
+    const __m256i sign = _mm256_set1_epi32((int)0x80000000u), ones = _mm256_set1_epi32(-1);
+    const __m256 zf = _mm256_loadu_ps(z);   /* scratch: readable up to SPAN_MAX */
+    const __m256i v = z16 ? _mm256_and_si256(_mm256_castps_si256(_mm256_add_ps(
+                                                 _mm256_mul_ps(zf, _mm256_set1_ps(65535.0f / 65536.0f)),
+                                                 _mm256_set1_ps(128.0f))),
+                                             _mm256_set1_epi32(0xffff))
+                          : _mm256_cvtps_epi32(_mm256_mul_ps(zf, _mm256_set1_ps(16777215.0f)));
+    const __m256i s = partial ? _mm256_maskload_epi32((const int *)(const void *)zrow, lanes)
+                              : _mm256_loadu_si256((const __m256i *)(const void *)zrow);
+    /* unsigned compares as signed ones on sign-flipped values */
+    const __m256i vs = _mm256_xor_si256(v, sign), ss = _mm256_xor_si256(s, sign);
+    __m256i pass;
+    switch (func) {
+    case 1: pass = _mm256_cmpgt_epi32(ss, vs); break;                              /* v <  s */
+    case 2: pass = _mm256_cmpeq_epi32(vs, ss); break;                              /* v == s */
+    case 3: pass = _mm256_xor_si256(_mm256_cmpgt_epi32(vs, ss), ones); break;      /* v <= s */
+    case 4: pass = _mm256_cmpgt_epi32(vs, ss); break;                              /* v >  s */
+    case 5: pass = _mm256_xor_si256(_mm256_cmpeq_epi32(vs, ss), ones); break;      /* v != s */
+    case 6: pass = _mm256_xor_si256(_mm256_cmpgt_epi32(ss, vs), ones); break;      /* v >= s */
+    default: pass = ones; break;                                                   /* always */
+    }
+    pass = _mm256_and_si256(_mm256_and_si256(pass, live_mask8(live)), lanes);
+    if (zwrite) {
+        const __m256i out = _mm256_blendv_epi8(s, v, pass);
+        if (partial)
+            _mm256_maskstore_epi32((int *)(void *)zrow, lanes, out);
+        else
+            _mm256_storeu_si256((__m256i *)(void *)zrow, out);
+    }
+    return pass;
+}
+
+/* The whole span; func, z16 and zwrite are constants at each call site below, so every combination
+ * gets its own loop without a branch on them inside. */
+AVX2_FN static inline __attribute__((always_inline)) int depth_span8(unsigned func, bool z16, bool zwrite,
+                                                                      const float *z, uint32_t *zrow,
+                                                                      uint8_t *live, int n)
+{
+    const __m256i all = _mm256_set1_epi32(-1);
+    int left = 0, i = 0;
+    for (; i + 8 <= n; i += 8) {
         int64_t lw;
         memcpy(&lw, live + i, 8);
         if (!lw)
             continue;
-        const __m256 zf = _mm256_loadu_ps(z + i);
-        const __m256i v = z16 ? _mm256_and_si256(_mm256_castps_si256(_mm256_add_ps(_mm256_mul_ps(zf, k16), k128)),
-                                                 lo16)
-                              : _mm256_cvtps_epi32(_mm256_mul_ps(zf, k24));
-        const __m256i s = _mm256_loadu_si256((const __m256i *)(zrow + i));
-        /* unsigned compares as signed ones on sign-flipped values */
-        const __m256i vs = _mm256_xor_si256(v, sign), ss = _mm256_xor_si256(s, sign);
-        __m256i pass;
-        switch (func) {
-        case 1: pass = _mm256_cmpgt_epi32(ss, vs); break;                              /* v <  s */
-        case 2: pass = _mm256_cmpeq_epi32(vs, ss); break;                              /* v == s */
-        case 3: pass = _mm256_xor_si256(_mm256_cmpgt_epi32(vs, ss), ones); break;      /* v <= s */
-        case 4: pass = _mm256_cmpgt_epi32(vs, ss); break;                              /* v >  s */
-        case 5: pass = _mm256_xor_si256(_mm256_cmpeq_epi32(vs, ss), ones); break;      /* v != s */
-        case 6: pass = _mm256_xor_si256(_mm256_cmpgt_epi32(ss, vs), ones); break;      /* v >= s */
-        default: pass = ones; break;                                                   /* always */
-        }
-        pass = _mm256_and_si256(pass, live_mask8(live + i));
-        if (zwrite)
-            _mm256_storeu_si256((__m256i *)(zrow + i), _mm256_blendv_epi8(s, v, pass));
+        const __m256i pass = depth_group8(func, z16, zwrite, z + i, zrow + i, live + i, all, false);
         store_live8(live + i, pass);
+        left += __builtin_popcount((unsigned)_mm256_movemask_ps(_mm256_castsi256_ps(pass)));
+    }
+    if (i < n) {   /* the last n % 8 fragments; live is scratch, readable up to SPAN_MAX */
+        const int rem = n - i;
+        const __m256i lanes = _mm256_cmpgt_epi32(_mm256_set1_epi32(rem), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+        const __m256i pass = depth_group8(func, z16, zwrite, z + i, zrow + i, live + i, lanes, true);
+        uint8_t bytes[8];
+        store_live8(bytes, pass);
+        memcpy(live + i, bytes, (size_t)rem);
         left += __builtin_popcount((unsigned)_mm256_movemask_ps(_mm256_castsi256_ps(pass)));
     }
     return left;
@@ -134,33 +153,25 @@ AVX2_FN static inline __attribute__((always_inline)) int depth_groups8(unsigned 
 
 #define DEPTH_FUNC_CASE(f)                                                                              \
     case f:                                                                                             \
-        left = z16 ? (zwrite ? depth_groups8(f, true, true, z, zrow, live, groups)                     \
-                             : depth_groups8(f, true, false, z, zrow, live, groups))                   \
-                   : (zwrite ? depth_groups8(f, false, true, z, zrow, live, groups)                    \
-                             : depth_groups8(f, false, false, z, zrow, live, groups));                 \
-        break;
+        return z16 ? (zwrite ? depth_span8(f, true, true, z, zrow, live, n)                             \
+                             : depth_span8(f, true, false, z, zrow, live, n))                           \
+                   : (zwrite ? depth_span8(f, false, true, z, zrow, live, n)                            \
+                             : depth_span8(f, false, false, z, zrow, live, n));
 
 AVX2_FN int span_depth_test_avx2(unsigned func, bool z16, bool zwrite, const float *z, uint32_t *zrow,
                                  uint8_t *live, int n)
 {
-    func &= 7u;
-    if (func == 0)
-        return span_depth_test_scalar(func, z16, zwrite, z, zrow, live, n);
-    const int groups = n / 8;
-    int left = 0;
-    switch (func) {
+    switch (func & 7u) {
     DEPTH_FUNC_CASE(1)
     DEPTH_FUNC_CASE(2)
     DEPTH_FUNC_CASE(3)
     DEPTH_FUNC_CASE(4)
     DEPTH_FUNC_CASE(5)
     DEPTH_FUNC_CASE(6)
-    DEPTH_FUNC_CASE(7)   /* GL_ALWAYS; func is 1..7 here */
+    DEPTH_FUNC_CASE(7)   /* GL_ALWAYS */
+    default:             /* GL_NEVER */
+        return span_depth_test_scalar(func, z16, zwrite, z, zrow, live, n);
     }
-    const int i = groups * 8;
-    if (i < n)
-        left += span_depth_test_sse2(func, z16, zwrite, z + i, zrow + i, live + i, n - i);
-    return left;
 }
 
 /* Eight pixels: each channel min(c, 1) * 255 rounded to nearest even, packed with saturation (values not
@@ -174,16 +185,13 @@ AVX2_FN static inline __m256i unorm8_8(const float *c)
 
 AVX2_FN void span_to_rgba8_avx2(const float *r, const float *g, const float *b, const float *a, int n, uint8_t *out)
 {
-    int i = 0;
-    for (; i + 8 <= n; i += 8) {
+    for (int i = 0; i < n; i += 8) {
         const __m256i rg = _mm256_packs_epi32(unorm8_8(r + i), unorm8_8(g + i));   /* per half: r0..3 g0..3 */
         const __m256i ba = _mm256_packs_epi32(unorm8_8(b + i), unorm8_8(a + i));
         const __m256i p = _mm256_packus_epi16(rg, ba);                             /* r g b a x4, per half */
         const __m256i t = _mm256_unpacklo_epi8(p, _mm256_srli_si256(p, 8));
         _mm256_storeu_si256((__m256i *)(out + 4 * i), _mm256_unpacklo_epi8(t, _mm256_srli_si256(t, 8)));
     }
-    if (i < n)
-        span_to_rgba8_sse2(r + i, g + i, b + i, a + i, n - i, out + 4 * i);
 }
 
 #else /* not x86-64 with GCC/Clang: span_kernels.h maps the _avx2 names to the SSE2 versions */

@@ -10,6 +10,10 @@
  * The file is standalone (no GL headers) so that the test can compile it directly.
  *
  * Planes are a(X, Y) = dady*Y + (dadx*X + a0) (rasterize/triangle.h), evaluated at X = x0 + i.
+ *
+ * The eval kernels and span_to_rgba8 may read and write their arrays up to n rounded up to 8: every
+ * array handed to them has SPAN_MAX (a multiple of 8) entries or pixels.  The kernels that write the
+ * framebuffer (depth test, store) touch exactly n entries.
  */
 #ifndef MYGL_SPAN_KERNELS_H
 #define MYGL_SPAN_KERNELS_H
