@@ -127,8 +127,11 @@ struct gl_context {
     struct eval_state eval;           /* evaluators (eval/eval.h) */
 };
 
-/* The thread's current context (NULL if none). */
-struct gl_context *context_current(void);
+/* The thread's current context (NULL if none).  Inline: every entry point reads it, so it is one
+ * thread-pointer load (initial-exec TLS, as Mesa does for its dispatch), not a call. */
+extern _Thread_local struct gl_context *context_current_tls
+    __attribute__((tls_model("initial-exec"), visibility("hidden")));
+static inline struct gl_context *context_current(void) { return context_current_tls; }
 void context_set_current(struct gl_context *ctx);
 
 /* A new context with OSMesa's defaults; display lists are shared with `share` if given. */
@@ -140,7 +143,14 @@ void gl_error(struct gl_context *ctx, GLenum error);
 
 /* Called by every command that is not allowed between glBegin and glEnd: raises
  * GL_INVALID_OPERATION and returns false inside Begin/End. */
-bool context_outside_begin_end(struct gl_context *ctx);
+static inline bool context_outside_begin_end(struct gl_context *ctx)
+{
+    if (__builtin_expect(ctx->immediate.inside, 0)) {
+        gl_error(ctx, GL_INVALID_OPERATION);
+        return false;
+    }
+    return true;
+}
 
 /* Draw the vertices still waiting in the immediate buffer, so that they see the state they were
  * given under.  Every command that changes state calls it just before the change (and, like Mesa,

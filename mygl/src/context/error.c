@@ -7,15 +7,6 @@ void gl_error(struct gl_context *ctx, GLenum error)
         ctx->error = error;
 }
 
-bool context_outside_begin_end(struct gl_context *ctx)
-{
-    if (ctx->immediate.inside) {
-        gl_error(ctx, GL_INVALID_OPERATION);
-        return false;
-    }
-    return true;
-}
-
 GLAPI GLenum GLAPIENTRY glGetError(void)
 {
     GET_CONTEXT_OR(ctx, GL_NO_ERROR);
