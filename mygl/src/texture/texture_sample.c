@@ -15,8 +15,12 @@
 #include <stdint.h>
 #include <string.h>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 /* cvtps2dq: round to nearest even; out of range (or NaN) gives INT32_MIN. */
-static int32_t cvt_rne(float f)
+static inline int32_t cvt_rne(float f)
 {
     if (!(f >= -2147483648.0f && f < 2147483648.0f))
         return INT32_MIN;
@@ -237,7 +241,7 @@ static int aos_nearest_index(float s, int n, GLenum wrap)
     return i;
 }
 
-static void aos_linear_index(float s, int n, GLenum wrap, int *i0, int *i1, int *w)
+static inline void aos_linear_index(float s, int n, GLenum wrap, int *i0, int *i1, int *w)
 {
     if (wrap == GL_REPEAT && !is_pot(n)) {
         const float f = s - floorf(s);
@@ -266,6 +270,34 @@ static void aos_linear_index(float s, int n, GLenum wrap, int *i0, int *i1, int 
     *i1 = x1;
 }
 
+#if defined(__SSE2__)
+/* lerp8 on the four channels at once, in 32-bit lanes: the same integers.  pmaddwd multiplies the low
+ * 16 bits of each lane (b - a, within +-255, and w * 128 <= 32640, whose high half is 0) exactly. */
+static inline __m128i lerp8_4(__m128i w128, __m128i a, __m128i b)
+{
+    const __m128i t = _mm_add_epi32(_mm_madd_epi16(_mm_sub_epi32(b, a), w128), _mm_set1_epi32(16384));
+    return _mm_and_si128(_mm_add_epi32(a, _mm_srai_epi32(t, 15)), _mm_set1_epi32(255));
+}
+
+static inline __m128i texel4(const uint8_t *p)
+{
+    int32_t v;
+    memcpy(&v, p, 4);
+    const __m128i zero = _mm_setzero_si128();
+    return _mm_unpacklo_epi16(_mm_unpacklo_epi8(_mm_cvtsi32_si128(v), zero), zero);
+}
+
+/* The bilinear blend of texels p00 p01 (row y0) and p10 p11 (row y1): lerp across, then down. */
+static void aos_bilinear_sse2(const uint8_t *p00, const uint8_t *p01, const uint8_t *p10, const uint8_t *p11,
+                              int ws, int wt, int out[4])
+{
+    const __m128i vws = _mm_set1_epi32(ws * 128), vwt = _mm_set1_epi32(wt * 128);
+    const __m128i v0 = lerp8_4(vws, texel4(p00), texel4(p01));
+    const __m128i v1 = lerp8_4(vws, texel4(p10), texel4(p11));
+    _mm_storeu_si128((__m128i *)(void *)out, lerp8_4(vwt, v0, v1));
+}
+#endif
+
 static void aos_level(const struct sampler *smp, int level, GLenum filter, float s, float t, int out[4])
 {
     const struct texture_image *img = &smp->tex->image[level];
@@ -291,11 +323,15 @@ static void aos_level(const struct sampler *smp, int level, GLenum filter, float
     int y0, y1, wt;
     aos_linear_index(t, h, ss->wrap_t, &y0, &y1, &wt);
     const uint8_t *r0 = tx + (size_t)y0 * (size_t)w * 4, *r1 = tx + (size_t)y1 * (size_t)w * 4;
+#if defined(__SSE2__)
+    aos_bilinear_sse2(r0 + x0 * 4, r0 + x1 * 4, r1 + x0 * 4, r1 + x1 * 4, ws, wt, out);
+#else
     for (int c = 0; c < 4; c++) {
         const int v0 = lerp8(ws, r0[x0 * 4 + c], r0[x1 * 4 + c]);
         const int v1 = lerp8(ws, r1[x0 * 4 + c], r1[x1 * 4 + c]);
         out[c] = lerp8(wt, v0, v1);
     }
+#endif
 }
 
 /* ---- float (SoA) path ---------------------------------------------------------------------- */
@@ -460,8 +496,14 @@ void sampler_fetch(const struct sampler *smp, const struct lod_choice *lod, floa
             for (int c = 0; c < 4; c++)
                 c0[c] = lerp8(lod->w8, c0[c], c1[c]);
         }
+#if defined(__SSE2__)
+        /* the same conversion and product in each lane (cvtdq2ps, mulps) */
+        _mm_storeu_ps(rgba, _mm_mul_ps(_mm_cvtepi32_ps(_mm_loadu_si128((const __m128i *)(const void *)c0)),
+                                       _mm_set1_ps((float)(1.0 / 255.0))));
+#else
         for (int c = 0; c < 4; c++)
             rgba[c] = (float)c0[c] * (float)(1.0 / 255.0);
+#endif
         return;
     }
     soa_level(smp, lod->l0, filter, s, t, rgba);
