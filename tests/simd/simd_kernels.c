@@ -58,6 +58,7 @@ struct kernels {
     void (*eval_z)(float, float, float, float, int, int, bool, float, float *);
     void (*eval_rw)(float, float, float, float, int, int, float *);
     void (*eval_attr)(float, float, float, float, int, int, const float *, float *);
+    void (*fill)(float, int, float *);
     int (*depth_test)(unsigned, bool, bool, const float *, uint32_t *, uint8_t *, int);
     void (*to_rgba8)(const float *, const float *, const float *, const float *, int, uint8_t *);
     void (*store_rgba8)(const uint8_t *, const uint8_t *, int, uint8_t *);
@@ -88,6 +89,10 @@ static long compare(const struct kernels *k)
         span_eval_attr_scalar(a0, dadx, dady, fy, x0, n, rw, a1);
         k->eval_attr(a0, dadx, dady, fy, x0, n, rw, a2);
         check(same_floats(a1, a2, n), k->name, "eval_attr", n, iter);
+        const float fillv = rndf();
+        span_fill_scalar(fillv, n, a1);
+        k->fill(fillv, n, a2);
+        check(memcmp(a1, a2, sizeof(float) * n) == 0, k->name, "fill", n, iter);
 
         /* depth: z in [0, 1] as the span producers give it */
         for (int i = 0; i < N; i++) {
@@ -125,7 +130,7 @@ static long compare(const struct kernels *k)
         k->store_rgba8(o1, l1, n, d2);
         check(memcmp(d1, d2, sizeof(d1)) == 0, k->name, "store_rgba8", n, iter);
         check(span_any_live(l1, n) == (memchr(l1, 1, (size_t)n) != NULL), k->name, "any_live", n, iter);
-        checks += 7;
+        checks += 8;
     }
     return checks;
 }
@@ -133,9 +138,11 @@ static long compare(const struct kernels *k)
 int main(void)
 {
     static const struct kernels sse2 = { "sse2", span_eval_z_sse2, span_eval_rw_sse2, span_eval_attr_sse2,
-                                         span_depth_test_sse2, span_to_rgba8_sse2, span_store_rgba8_sse2 };
+                                         span_fill_sse2, span_depth_test_sse2, span_to_rgba8_sse2,
+                                         span_store_rgba8_sse2 };
     static const struct kernels avx2 = { "avx2", span_eval_z_avx2, span_eval_rw_avx2, span_eval_attr_avx2,
-                                         span_depth_test_avx2, span_to_rgba8_avx2, span_store_rgba8_avx2 };
+                                         span_fill_avx2, span_depth_test_avx2, span_to_rgba8_avx2,
+                                         span_store_rgba8_avx2 };
     long checks = compare(&sse2);
     /* The AVX2 kernels can only run where the CPU has AVX2; say so when it does not. */
     if (span_cpu_has_avx2())

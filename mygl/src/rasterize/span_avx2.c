@@ -67,6 +67,13 @@ AVX2_FN void span_eval_attr_avx2(float a0, float dadx, float dady, float fy, int
         _mm256_storeu_ps(dst + i, _mm256_mul_ps(plane8(va0, vdx, vdy, x0 + i), _mm256_loadu_ps(rw + i)));
 }
 
+AVX2_FN void span_fill_avx2(float v, int n, float *dst)
+{
+    const __m256 vv = _mm256_set1_ps(v);
+    for (int i = 0; i < n; i += 8)
+        _mm256_storeu_ps(dst + i, vv);
+}
+
 /* live bytes (0 or 1) of eight fragments as lane masks, and back. */
 AVX2_FN static inline __m256i live_mask8(const uint8_t *live)
 {

@@ -92,6 +92,12 @@ static inline uint32_t z_value(bool z16, float z)
     return (uint32_t)__builtin_lrintf(z * 16777215.0f);
 }
 
+void span_fill_scalar(float v, int n, float *dst)
+{
+    for (int i = 0; i < n; i++)
+        dst[i] = v;
+}
+
 /* One loop per depth function (the switch is outside the loop). */
 #define DEPTH_LOOP(OP)                                                                              \
     for (int i = 0; i < n; i++) {                                                                   \

@@ -27,6 +27,7 @@
 #define span_eval_z_avx2 span_eval_z_sse2
 #define span_eval_rw_avx2 span_eval_rw_sse2
 #define span_eval_attr_avx2 span_eval_attr_sse2
+#define span_fill_avx2 span_fill_sse2
 #define span_depth_test_avx2 span_depth_test_sse2
 #define span_to_rgba8_avx2 span_to_rgba8_sse2
 #endif
@@ -52,6 +53,11 @@ void span_eval_rw_avx2(float a0, float dadx, float dady, float fy, int x0, int n
 void span_eval_attr_scalar(float a0, float dadx, float dady, float fy, int x0, int n, const float *rw, float *dst);
 void span_eval_attr_sse2(float a0, float dadx, float dady, float fy, int x0, int n, const float *rw, float *dst);
 void span_eval_attr_avx2(float a0, float dadx, float dady, float fy, int x0, int n, const float *rw, float *dst);
+
+/* dst[i] = v for all i (a varying that is constant over the primitive: flat colour, uniform input). */
+void span_fill_scalar(float v, int n, float *dst);
+void span_fill_sse2(float v, int n, float *dst);
+void span_fill_avx2(float v, int n, float *dst);
 
 /* The depth test alone (no stencil) over live fragments: value = Z24 rne(z * 16777215) or Z16 (the low
  * 16 bits of z * (65535/65536) + 128); pass = value FUNC stored (func = GL_NEVER..GL_ALWAYS minus

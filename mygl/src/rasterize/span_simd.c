@@ -55,6 +55,13 @@ void span_eval_attr_sse2(float a0, float dadx, float dady, float fy, int x0, int
     }
 }
 
+void span_fill_sse2(float v, int n, float *dst)
+{
+    const __m128 vv = _mm_set1_ps(v);
+    for (int i = 0; i < n; i += 4)
+        _mm_storeu_ps(dst + i, vv);
+}
+
 static inline __m128i live_mask4(const uint8_t *live)
 {
     int32_t w;
@@ -167,6 +174,10 @@ void span_eval_rw_sse2(float a0, float dadx, float dady, float fy, int x0, int n
 void span_eval_attr_sse2(float a0, float dadx, float dady, float fy, int x0, int n, const float *rw, float *dst)
 {
     span_eval_attr_scalar(a0, dadx, dady, fy, x0, n, rw, dst);
+}
+void span_fill_sse2(float v, int n, float *dst)
+{
+    span_fill_scalar(v, n, dst);
 }
 int span_depth_test_sse2(unsigned func, bool z16, bool zwrite, const float *z, uint32_t *zrow, uint8_t *live, int n)
 {

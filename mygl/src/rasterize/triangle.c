@@ -192,8 +192,7 @@ static void shade_run(struct gl_context *ctx, struct span *sp, const struct tri_
         for (int k = 0; k < ts->count; k++) {
             float *dst = sp->attr[ts->dst[k]];
             if (ts->constant[k]) {
-                for (int i = 0; i < n; i++)
-                    dst[i] = ts->value[k];
+                SPAN_KERNEL(span_fill)(ts->value[k], n, dst);
             } else {
                 const struct plane *p = &ts->p[k];
                 SPAN_KERNEL(span_eval_attr)(p->a0, p->dadx, p->dady, fy, start, n, rw, dst);
