@@ -6,6 +6,7 @@
  */
 #include "fragment/fragops_state.h"
 #include "context/context.h"
+#include "pixel/pixel_path.h"
 
 #include <string.h>
 
@@ -97,6 +98,8 @@ GLAPI void GLAPIENTRY glScissor(GLint x, GLint y, GLsizei width, GLsizei height)
     if (s[0] == x && s[1] == y && s[2] == width && s[3] == height)
         return;
     FLUSH_VERTICES(ctx);
+    if (ctx->ops.scissor_test)
+        bitmap_cache_flush(ctx);   /* st draws its bitmap cache before an active scissor box changes (measured) */
     s[0] = x;
     s[1] = y;
     s[2] = width;

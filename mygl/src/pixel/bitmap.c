@@ -5,10 +5,14 @@
  * (xmove, ymove) in float.  Nothing happens while the raster position is invalid.
  *
  * st's bitmap cache (measured, docs/llvmpipe-measured.md): bitmaps of at most 512x32 are merged into a
- * cache anchored at the first one's origin, while the raster colour is the same and z within 1e-6 and
- * the new bitmap fits at a non-negative offset; the cache is drawn once — each set pixel a single
- * fragment, with the state at that moment — when something else draws, clears, reads or flushes.
- * State changes alone do not flush it.  So overlapping bitmaps of one colour blend only once.
+ * 512x32 cache whose left edge is the first bitmap's x and which is centred vertically on it (the first
+ * bitmap sits (32 - height) / 2 rows above the cache's bottom), while the raster colour is the same and
+ * z within 1e-6 and the new bitmap fits inside; the cache is drawn once — each set pixel a single
+ * fragment — when something else draws, clears, reads or flushes, when a bitmap does not fit, when
+ * GL_SCISSOR_TEST changes or the scissor box changes while it is on.  A bitmap too big for the cache is
+ * drawn at once, before the pending ones.  Other state changes do not flush it, and the cache is drawn with the
+ * fragment state of the last glBitmap call that drew (llvmpipe validates state in glBitmap and draws
+ * the cache before validating for the next draw).  So overlapping bitmaps of one colour blend once.
  */
 #include "pixel/pixel_path.h"
 #include "pixel/bitmap_unpack.h"
@@ -29,6 +33,10 @@ struct bitmap_cache {
     float color[4];
     int xmin, ymin, xmax, ymax;     /* touched area, cache coordinates, inclusive */
     unsigned char bits[BITMAP_CACHE_HEIGHT][BITMAP_CACHE_WIDTH];
+    /* the fragment state at the last glBitmap call that drew: the cache is drawn with it */
+    struct fragops_state ops;
+    struct fragment_state fragment;
+    struct fog_state fog;
 };
 
 static _Thread_local struct bitmap_cache *cache_of_ctx;
@@ -48,14 +56,39 @@ void bitmap_cache_flush(struct gl_context *ctx)
     if (!c || !c->busy)
         return;
     c->busy = false;
-    /* draw with the cached colour and z */
-    struct raster_pos saved = ctx->ops.raster;
+    /* draw with the cached colour and z, under the fragment state of the last glBitmap */
+    struct fragops_state *now_ops = malloc(sizeof(*now_ops));
+    if (!now_ops) {
+        gl_error(ctx, GL_OUT_OF_MEMORY);
+        return;
+    }
+    *now_ops = ctx->ops;
+    const struct fragment_state now_fragment = ctx->fragment;
+    const struct fog_state now_fog = ctx->fog;
+    ctx->ops = c->ops;
+    ctx->ops.raster = now_ops->raster;
+    ctx->fragment = c->fragment;
+    ctx->fog = c->fog;
     memcpy(ctx->ops.raster.color, c->color, sizeof(c->color));
     ctx->ops.raster.win[2] = c->zpos;
     for (int j = c->ymin; j <= c->ymax; j++)
         pixel_emit_run(ctx, c->xpos + c->xmin, c->ypos + j, c->xmax - c->xmin + 1, NULL, NULL,
                        &c->bits[j][c->xmin]);
-    ctx->ops.raster = saved;
+    ctx->ops = *now_ops;
+    ctx->fragment = now_fragment;
+    ctx->fog = now_fog;
+    free(now_ops);
+}
+
+/* The state a later flush draws the cache with: taken at every glBitmap call that draws. */
+static void cache_take_state(struct gl_context *ctx)
+{
+    struct bitmap_cache *c = cache_get(ctx);
+    if (!c || !c->busy)
+        return;
+    c->ops = ctx->ops;
+    c->fragment = ctx->fragment;
+    c->fog = ctx->fog;
 }
 
 /* Merge a bitmap into the cache; false if it cannot be cached. */
@@ -85,9 +118,10 @@ static bool cache_bitmap(struct gl_context *ctx, int x, int y, int width, int he
             return cache_bitmap(ctx, x, y, width, height, bitmap);
         }
     } else {
+        /* the first bitmap is centred vertically in the cache */
         c->busy = true;
         c->xpos = x;
-        c->ypos = y;
+        c->ypos = y - (BITMAP_CACHE_HEIGHT - height) / 2;
         c->zpos = rp->win[2];
         memcpy(c->color, rp->color, sizeof(c->color));
         memset(c->bits, 0, sizeof(c->bits));
@@ -95,6 +129,7 @@ static bool cache_bitmap(struct gl_context *ctx, int x, int y, int width, int he
         c->ymin = BITMAP_CACHE_HEIGHT;
         c->xmax = c->ymax = -1;
     }
+    cache_take_state(ctx);
     const int px = x - c->xpos, py = y - c->ypos;
     for (int j = 0; j < height; j++)
         for (int i = 0; i < width; i++)
@@ -124,12 +159,14 @@ GLAPI void GLAPIENTRY glBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLf
         const float epsilon = 0.0001f;
         const int x = (int)floorf(rp->win[0] + epsilon - xorig);
         const int y = (int)floorf(rp->win[1] + epsilon - yorig);
+        /* llvmpipe validates the state here: the cached bitmaps, whenever drawn, get it */
+        cache_take_state(ctx);
         if (cache_bitmap(ctx, x, y, width, height, bitmap)) {
             rp->win[0] += xmove;
             rp->win[1] += ymove;
             return;
         }
-        bitmap_cache_flush(ctx);
+        /* too big for the cache: drawn at once, and the cache is not flushed first (measured) */
         unsigned char *keep = malloc((size_t)width);
         if (!keep) {
             gl_error(ctx, GL_OUT_OF_MEMORY);

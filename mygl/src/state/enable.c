@@ -1,5 +1,6 @@
 /* enable.c — glEnable, glDisable and glIsEnabled for the capabilities mygl implements. */
 #include "context/context.h"
+#include "pixel/pixel_path.h"
 
 /* The boolean behind a capability, or NULL if mygl does not know it. */
 static bool *capability(struct gl_context *ctx, GLenum cap)
@@ -60,6 +61,8 @@ static void set_enabled(GLenum cap, bool value)
     if (*flag == value)
         return;
     FLUSH_VERTICES(ctx);
+    if (cap == GL_SCISSOR_TEST)
+        bitmap_cache_flush(ctx);   /* st draws its bitmap cache before the scissor enable changes (measured) */
     *flag = value;
     lighting_enable_changed(ctx, cap);
 }

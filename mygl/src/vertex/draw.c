@@ -7,6 +7,7 @@
 #include "vertex/draw.h"
 #include "clip/clip.h"
 #include "context/context.h"
+#include "pixel/pixel_path.h"
 #include "rasterize/triangle.h"
 #include "vertex/draw_pipe.h"
 #include "vertex/vertex_stage.h"
@@ -133,6 +134,7 @@ void draw_prims(struct gl_context *ctx, struct vertex *verts, int count,
 {
     if (!ctx->fb.color || count == 0)
         return;
+    bitmap_cache_flush(ctx);   /* st's bitmap cache draws before anything else (not at glRasterPos) */
     vertex_stage_prepare(ctx);
     vertex_stage_run(ctx, verts, count);
     const struct tri_sink sink = { ctx };

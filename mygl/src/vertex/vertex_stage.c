@@ -9,7 +9,6 @@
 #include "clip/clip.h"
 #include "rasterize/polygon_stipple.h"
 #include "context/context.h"
-#include "pixel/pixel_path.h"
 
 static void update_mvp(struct gl_context *ctx)
 {
@@ -48,7 +47,6 @@ void vertex_stage_prepare(struct gl_context *ctx)
     update_viewport(ctx, &ctx->draw.vp);
     user_clip_prepare(ctx);                       /* user clip planes (fragment-ops area) */
     polygon_stipple_validate(ctx);                /* llvmpipe's stipple upload (fragment-ops area) */
-    bitmap_cache_flush(ctx);                      /* st's bitmap cache draws before anything else */
     ctx->draw.vary_mask = VARYMASK_COLOR0;
     ctx->draw.tex_units = texture_vertex_units(ctx);                  /* texturing units' coordinates */
     ctx->draw.vary_mask |= ctx->draw.tex_units * VARYMASK_TEX0;
