@@ -9,13 +9,11 @@
  *     depth test (measured).
  *   GL_STENCIL_INDEX: llvmpipe exports stencil from the shader: scissor and the stencil write mask
  *     apply, colour and depth are untouched (measured).
- * glPixelZoom: llvmpipe draws a textured quad over x in [x, x + w*zx] and, in GL rows, y from
- * (int)(y + h*zy) - h*zy to (int)(y + h*zy); a pixel is covered if its centre is inside (left/bottom
- * edges inclusive) and takes texel floor((centre - edge)/zoom).  Exact for integer zooms; non-integer
- * zooms differ from llvmpipe in about 2% of pixels (its quad goes through clip space and 1/256
- * snapping; see docs/llvmpipe-measured.md).
+ * glPixelZoom other than (1, 1): llvmpipe draws a textured quad; pixel_zoom.c says which pixels it
+ * covers and which image pixel each takes.
  */
 #include "pixel/pixel_path.h"
+#include "pixel/pixel_zoom.h"
 #include "context/context.h"
 #include "fragment/fragment.h"
 #include "framebuffer/pixel_unpack.h"
@@ -98,92 +96,76 @@ struct image {
     GLuint *index;    /* IMAGE_STENCIL */
 };
 
-/* The destination columns (or rows) [first, last] covered by a zoomed extent starting at `origin`,
- * and the source index of each; returns the count (0 if none). */
-static int zoom_map(float origin, int size, float zoom, int limit, int *first, int **src)
+/* Gather one run of image pixels (image column src_i[k], row src_j[k] for fragment k) and send it. */
+struct image_run {
+    struct gl_context *ctx;
+    const struct image *im;
+    float *rgba, *depth;
+    GLuint *index;
+};
+
+static void image_run_emit(void *data, int gl_y, int x, int n, const int *src_i, const int *src_j)
 {
-    const float a = origin, b = origin + (float)size * zoom;
-    const float lo = a < b ? a : b, hi = a < b ? b : a;
-    int p0 = (int)ceilf(lo - 0.5f), p1 = (int)ceilf(hi - 0.5f) - 1;   /* lo <= p + 0.5 < hi */
-    if (p0 < 0) p0 = 0;
-    if (p1 > limit - 1) p1 = limit - 1;
-    if (p1 < p0)
-        return 0;
-    const int n = p1 - p0 + 1;
-    int *map = malloc((size_t)n * sizeof(int));
-    if (!map)
-        return 0;
-    for (int k = 0; k < n; k++) {
-        const float c = (float)(p0 + k) + 0.5f;
-        int t = (int)floorf((c - a) / zoom);
-        if (t < 0) t = 0;
-        if (t > size - 1) t = size - 1;
-        map[k] = t;
+    struct image_run *r = data;
+    const struct image *im = r->im;
+    for (int c = 0; c < n; c++) {
+        const size_t s = (size_t)src_j[c] * (size_t)im->width + (size_t)src_i[c];
+        if (im->kind == IMAGE_COLOR)
+            memcpy(r->rgba + (size_t)c * 4, im->rgba + s * 4, 4 * sizeof(float));
+        else if (im->kind == IMAGE_DEPTH)
+            r->depth[c] = im->depth[s];
+        else
+            r->index[c] = im->index[s];
     }
-    *first = p0;
-    *src = map;
-    return n;
+    if (im->kind == IMAGE_COLOR)
+        pixel_emit_run(r->ctx, x, gl_y, n, r->rgba, NULL, NULL);
+    else if (im->kind == IMAGE_DEPTH)
+        pixel_emit_run(r->ctx, x, gl_y, n, NULL, r->depth, NULL);
+    else
+        stencil_run(r->ctx, x, gl_y, n, r->index);
 }
 
-static void draw_image(struct gl_context *ctx, int x, int y, const struct image *im)
+static void draw_image(struct gl_context *ctx, int x, int y, const struct image *im, bool top_down)
 {
-    const float zx = ctx->ops.zoom_x, zy = ctx->ops.zoom_y;
-    const struct framebuffer *fb = &ctx->fb;
     const int w = im->width, h = im->height;
-    int col0, row0, *cols = NULL, *rows = NULL;
-    int ncols, nrows;
-    if (zx == 1.0f && zy == 1.0f) {
-        ncols = w;
-        col0 = x;
-        nrows = h;
-        row0 = y;
-    } else {
-        ncols = zoom_map((float)x, w, zx, fb->width, &col0, &cols);
-        /* llvmpipe's quad top edge is the truncated float top edge (llvmpipe-texture-facts §9) */
-        float ybase = (float)y;
-        if (zy > 0.0f)
-            ybase = (float)(int)((float)y + (float)h * zy) - (float)h * zy;
-        nrows = zoom_map(ybase, h, zy, fb->height, &row0, &rows);
-        if (!ncols || !nrows) {
-            free(cols);
-            free(rows);
-            return;
-        }
+    if (ctx->ops.zoom_x != 1.0f || ctx->ops.zoom_y != 1.0f) {
+        /* zoomed: the pixels of llvmpipe's textured quad, in runs of at most SPAN_MAX */
+        float rgba[SPAN_MAX * 4], depth[SPAN_MAX];
+        GLuint index[SPAN_MAX];
+        struct image_run r = { ctx, im, rgba, depth, index };
+        pixel_zoom_runs(ctx, x, y, w, h, top_down, image_run_emit, &r);
+        return;
     }
-    float *rgba = NULL, *depth = NULL;
-    GLuint *index = NULL;
+    /* image pixel (i, j) at (x + i, y + j) */
+    int *cols = malloc((size_t)w * sizeof(int));
+    if (!cols) {
+        gl_error(ctx, GL_OUT_OF_MEMORY);
+        return;
+    }
+    for (int i = 0; i < w; i++)
+        cols[i] = i;
+    struct image_run r = { ctx, im, NULL, NULL, NULL };
     if (im->kind == IMAGE_COLOR)
-        rgba = malloc((size_t)ncols * 4 * sizeof(float));
+        r.rgba = malloc((size_t)w * 4 * sizeof(float));
     else if (im->kind == IMAGE_DEPTH)
-        depth = malloc((size_t)ncols * sizeof(float));
+        r.depth = malloc((size_t)w * sizeof(float));
     else
-        index = malloc((size_t)ncols * sizeof(GLuint));
-    if (rgba || depth || index) {
-        for (int r = 0; r < nrows; r++) {
-            const int j = rows ? rows[r] : r;
-            for (int c = 0; c < ncols; c++) {
-                const int i = cols ? cols[c] : c;
-                const size_t s = (size_t)j * (size_t)w + (size_t)i;
-                if (rgba)
-                    memcpy(rgba + (size_t)c * 4, im->rgba + s * 4, 4 * sizeof(float));
-                else if (depth)
-                    depth[c] = im->depth[s];
-                else
-                    index[c] = im->index[s];
-            }
-            if (im->kind == IMAGE_COLOR)
-                pixel_emit_run(ctx, col0, row0 + r, ncols, rgba, NULL, NULL);
-            else if (im->kind == IMAGE_DEPTH)
-                pixel_emit_run(ctx, col0, row0 + r, ncols, NULL, depth, NULL);
-            else
-                stencil_run(ctx, col0, row0 + r, ncols, index);
+        r.index = malloc((size_t)w * sizeof(GLuint));
+    int *rows = malloc((size_t)w * sizeof(int));
+    if ((r.rgba || r.depth || r.index) && rows) {
+        for (int j = 0; j < h; j++) {
+            for (int i = 0; i < w; i++)
+                rows[i] = j;
+            image_run_emit(&r, y + j, x, w, cols, rows);
         }
+    } else {
+        gl_error(ctx, GL_OUT_OF_MEMORY);
     }
-    free(rgba);
-    free(depth);
-    free(index);
-    free(cols);
+    free(r.rgba);
+    free(r.depth);
+    free(r.index);
     free(rows);
+    free(cols);
 }
 
 static int round_half_away(float v)
@@ -247,7 +229,7 @@ GLAPI void GLAPIENTRY glDrawPixels(GLsizei width, GLsizei height, GLenum format,
                 pixel_transfer_rgba(ctx, row, width);
         }
     }
-    draw_image(ctx, round_half_away(ctx->ops.raster.win[0]), round_half_away(ctx->ops.raster.win[1]), &im);
+    draw_image(ctx, round_half_away(ctx->ops.raster.win[0]), round_half_away(ctx->ops.raster.win[1]), &im, false);
     free(im.rgba);
     free(im.depth);
     free(im.index);
@@ -274,30 +256,41 @@ GLAPI void GLAPIENTRY glCopyPixels(GLint srcx, GLint srcy, GLsizei width, GLsize
         return;
     bitmap_cache_flush(ctx);
     polygon_stipple_validate(ctx);
-    /* Read the whole source first (it may overlap the destination); pixels outside the buffer are
-     * dropped, as Mesa clips the source rectangle to the buffer and moves the destination with it. */
+    /* Read the whole source first (it may overlap the destination).  Unzoomed, pixels outside the
+     * buffer are dropped: Mesa clips the source rectangle to the buffer and moves the destination
+     * with it.  Zoomed, llvmpipe copies the source into a texture of the full size whose texels
+     * outside the buffer read as zero (measured) and draws all of it at the raster position. */
+    const bool zoomed = ctx->ops.zoom_x != 1.0f || ctx->ops.zoom_y != 1.0f;
     int x0 = srcx, y0 = srcy, x1 = srcx + width, y1 = srcy + height;
     int dx = round_half_away(ctx->ops.raster.win[0]), dy = round_half_away(ctx->ops.raster.win[1]);
-    if (x0 < 0) { dx += (int)((-x0) * 1); x0 = 0; }
-    if (y0 < 0) { dy += -y0; y0 = 0; }
-    if (x1 > fb->width) x1 = fb->width;
-    if (y1 > fb->height) y1 = fb->height;
-    if (x0 >= x1 || y0 >= y1)
-        return;
+    if (!zoomed) {
+        if (x0 < 0) { dx += -x0; x0 = 0; }
+        if (y0 < 0) { dy += -y0; y0 = 0; }
+        if (x1 > fb->width) x1 = fb->width;
+        if (y1 > fb->height) y1 = fb->height;
+        if (x0 >= x1 || y0 >= y1)
+            return;
+    } else if (x1 <= 0 || y1 <= 0 || x0 >= fb->width || y0 >= fb->height) {
+        return;   /* nothing of the source is in the buffer: Mesa draws nothing */
+    }
     const int w = x1 - x0, h = y1 - y0;
     struct image im = { IMAGE_COLOR, w, h, NULL, NULL, NULL };
     const size_t n = (size_t)w * (size_t)h;
-    if (type == GL_COLOR) im.rgba = malloc(n * 4 * sizeof(float));
-    else if (type == GL_DEPTH) { im.kind = IMAGE_DEPTH; im.depth = malloc(n * sizeof(float)); }
-    else { im.kind = IMAGE_STENCIL; im.index = malloc(n * sizeof(GLuint)); }
+    if (type == GL_COLOR) im.rgba = calloc(n * 4, sizeof(float));
+    else if (type == GL_DEPTH) { im.kind = IMAGE_DEPTH; im.depth = calloc(n, sizeof(float)); }
+    else { im.kind = IMAGE_STENCIL; im.index = calloc(n, sizeof(GLuint)); }
     if (!im.rgba && !im.depth && !im.index) {
         gl_error(ctx, GL_OUT_OF_MEMORY);
         return;
     }
     for (int j = 0; j < h; j++) {
-        const size_t row = (size_t)(fb->height - 1 - (y0 + j)) * (size_t)fb->width;
+        const int sy = y0 + j;
+        const size_t row = (size_t)(fb->height - 1 - sy) * (size_t)fb->width;
         for (int i = 0; i < w; i++) {
-            const size_t s = row + (size_t)(x0 + i), d = (size_t)j * (size_t)w + (size_t)i;
+            const int sx = x0 + i;
+            if (sx < 0 || sx >= fb->width || sy < 0 || sy >= fb->height)
+                continue;   /* zoomed only: stays zero */
+            const size_t s = row + (size_t)sx, d = (size_t)j * (size_t)w + (size_t)i;
             if (type == GL_COLOR) {
                 for (int c = 0; c < 4; c++)
                     im.rgba[d * 4 + c] = (float)fb->color[s * 4 + c] * (1.0f / 255.0f);
@@ -313,7 +306,7 @@ GLAPI void GLAPIENTRY glCopyPixels(GLint srcx, GLint srcy, GLsizei width, GLsize
             pixel_transfer_rgba(ctx, im.rgba + (size_t)j * (size_t)w * 4, w);
     }
     ctx->texture.copy_pixels = true;   /* glCopyPixels fragments are not textured (measured) */
-    draw_image(ctx, dx, dy, &im);
+    draw_image(ctx, dx, dy, &im, true);
     ctx->texture.copy_pixels = false;
     free(im.rgba);
     free(im.depth);

@@ -209,50 +209,43 @@ static bool is_front(const struct gl_context *ctx, bool ccw)
     return (ctx->polygon.front_face == GL_CCW) == ccw;
 }
 
-void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const struct vertex *v1,
-                     const struct vertex *v2, const struct vertex *provoking)
-{
+/* The state-free part of a triangle's setup: snapped positions, edges, bounding box and the plane
+ * basis, in the vertex order setup uses after making the area positive. */
+struct tri_geometry {
+    const struct vertex *v[3];
     int64_t X[3], Y[3];
-    const struct vertex *v[3] = { v0, v1, v2 };
-    /* Polygon offset on the draw path is per vertex, before setup (polygon_offset.c). */
-    struct vertex offset_copy[3];
-    const bool pipeline = fragops_needs_pipeline(ctx);
-    if (pipeline && (ctx->ops.offset_fill) && !ctx->ops.raster_non_polygon) {
-        offset_copy[0] = *v0;
-        offset_copy[1] = *v1;
-        offset_copy[2] = *v2;
-        polygon_offset_vertices(ctx, GL_FILL, &offset_copy[0], &offset_copy[1], &offset_copy[2]);
-        v[0] = &offset_copy[0];
-        v[1] = &offset_copy[1];
-        v[2] = &offset_copy[2];
-    }
-    for (int i = 0; i < 3; i++)
-        if (!snap(v[i]->win[0], &X[i]) || !snap(v[i]->win[1], &Y[i]))
-            return;
+    struct edge e[3];
+    int64_t px0, px1, py0, py1;
+    struct plane_basis basis;
+};
 
-    int64_t area = (X[0] - X[1]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[0] - Y[1]);
-    if (area == 0)
-        return;
-    /* Positive area in the y-down framebuffer is counter-clockwise in GL window coordinates. */
-    const bool front = is_front(ctx, area > 0);
-    if (ctx->polygon.cull_enabled) {
-        const GLenum cull = ctx->polygon.cull_face;
-        if (cull == GL_FRONT_AND_BACK || (cull == GL_FRONT && front) || (cull == GL_BACK && !front))
-            return;
-    }
+/* Snap the vertices and compute the signed fixed-point area; false if a position is out of range. */
+static bool tri_snap(struct tri_geometry *g, int64_t *area)
+{
+    for (int i = 0; i < 3; i++)
+        if (!snap(g->v[i]->win[0], &g->X[i]) || !snap(g->v[i]->win[1], &g->Y[i]))
+            return false;
+    const int64_t *X = g->X, *Y = g->Y;
+    *area = (X[0] - X[1]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[0] - Y[1]);
+    return true;
+}
+
+/* Make the area positive, then the edges, the box clipped to the buffer and the plane basis; false
+ * if no pixel of the buffer can be covered. */
+static bool tri_finish(struct tri_geometry *g, int64_t area, bool first_provoking, int fb_width, int fb_height)
+{
+    int64_t *X = g->X, *Y = g->Y;
     if (area < 0) {
         /* llvmpipe makes every triangle positive by swapping v0 and v1 (last-vertex provoking) or
          * v1 and v2 (first-vertex provoking); attributes see the swapped order too. */
-        const int a = ctx->polygon.provoking_vertex == GL_FIRST_VERTEX_CONVENTION ? 1 : 0;
+        const int a = first_provoking ? 1 : 0;
         const int b = a + 1;
-        const struct vertex *tv = v[a]; v[a] = v[b]; v[b] = tv;
+        const struct vertex *tv = g->v[a]; g->v[a] = g->v[b]; g->v[b] = tv;
         int64_t t = X[a]; X[a] = X[b]; X[b] = t;
         t = Y[a]; Y[a] = Y[b]; Y[b] = t;
-        area = -area;
     }
 
     /* Edge functions with the bottom-left fill rule (bottom_edge_rule = 1). */
-    struct edge e[3];
     for (int i = 0; i < 3; i++) {
         const int j = (i + 1) % 3;
         int64_t dcdx = Y[i] - Y[j];
@@ -260,9 +253,9 @@ void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const stru
         int64_t c = dcdx * X[i] - dcdy * Y[i];
         if (dcdx < 0 || (dcdx == 0 && dcdy < 0))
             c += 1;
-        e[i].c = c;
-        e[i].dcdx = dcdx * 256;
-        e[i].dcdy = dcdy * 256;
+        g->e[i].c = c;
+        g->e[i].dcdx = dcdx * 256;
+        g->e[i].dcdy = dcdy * 256;
     }
 
     /* Pixel bounding box, clipped to the framebuffer. */
@@ -273,16 +266,19 @@ void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const stru
         if (Y[i] < ymin) ymin = Y[i];
         if (Y[i] > ymax) ymax = Y[i];
     }
-    int64_t px0 = floor_div(xmin, 256), px1 = floor_div(xmax + 255, 256);
-    int64_t py0 = floor_div(ymin, 256), py1 = floor_div(ymax + 255, 256);
-    if (px0 < 0) px0 = 0;
-    if (py0 < 0) py0 = 0;
-    if (px1 > ctx->fb.width - 1) px1 = ctx->fb.width - 1;
-    if (py1 > ctx->fb.height - 1) py1 = ctx->fb.height - 1;
-    if (px0 > px1 || py0 > py1)
-        return;
+    g->px0 = floor_div(xmin, 256);
+    g->px1 = floor_div(xmax + 255, 256);
+    g->py0 = floor_div(ymin, 256);
+    g->py1 = floor_div(ymax + 255, 256);
+    if (g->px0 < 0) g->px0 = 0;
+    if (g->py0 < 0) g->py0 = 0;
+    if (g->px1 > fb_width - 1) g->px1 = fb_width - 1;
+    if (g->py1 > fb_height - 1) g->py1 = fb_height - 1;
+    if (g->px0 > g->px1 || g->py0 > g->py1)
+        return false;
 
     /* Attribute planes from the float window positions. */
+    const struct vertex *const *v = g->v;
     const float x0 = v[0]->win[0], y0 = v[0]->win[1];
     const float dx01 = x0 - v[1]->win[0], dy01 = y0 - v[1]->win[1];
     const float dx20 = v[2]->win[0] - x0, dy20 = v[2]->win[1] - y0;
@@ -290,6 +286,73 @@ void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const stru
     const struct plane_basis basis = {
         x0, y0, dx01 * ooa, dy01 * ooa, dx20 * ooa, dy20 * ooa,
     };
+    g->basis = basis;
+    return true;
+}
+
+/* Hand every covered run of the triangle, row by row, to fn(data, y, x0, x1). */
+static void tri_rows(const struct tri_geometry *g, void (*fn)(void *data, int y, int x0, int x1), void *data)
+{
+    struct edge_step es[3];
+    for (int i = 0; i < 3; i++)
+        edge_step_init(&es[i], &g->e[i], g->py0);
+    for (int64_t y = g->py0; y <= g->py1; y++) {
+        int64_t lo = g->px0, hi = g->px1;
+        for (int i = 0; i < 3; i++) {
+            edge_step_bound(&es[i], &lo, &hi);
+            edge_step_next(&es[i]);
+        }
+        if (lo <= hi)
+            fn(data, (int)y, (int)lo, (int)hi);
+    }
+}
+
+struct shade_rows {
+    struct gl_context *ctx;
+    const struct tri_shader *ts;
+    bool front;
+};
+
+static void shade_row(void *data, int y, int x0, int x1)
+{
+    const struct shade_rows *r = data;
+    shade_run(r->ctx, r->ts, r->front, y, x0, x1);
+}
+
+void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const struct vertex *v1,
+                     const struct vertex *v2, const struct vertex *provoking)
+{
+    struct tri_geometry g;
+    g.v[0] = v0;
+    g.v[1] = v1;
+    g.v[2] = v2;
+    /* Polygon offset on the draw path is per vertex, before setup (polygon_offset.c). */
+    struct vertex offset_copy[3];
+    const bool pipeline = fragops_needs_pipeline(ctx);
+    if (pipeline && (ctx->ops.offset_fill) && !ctx->ops.raster_non_polygon) {
+        offset_copy[0] = *v0;
+        offset_copy[1] = *v1;
+        offset_copy[2] = *v2;
+        polygon_offset_vertices(ctx, GL_FILL, &offset_copy[0], &offset_copy[1], &offset_copy[2]);
+        g.v[0] = &offset_copy[0];
+        g.v[1] = &offset_copy[1];
+        g.v[2] = &offset_copy[2];
+    }
+    int64_t area;
+    if (!tri_snap(&g, &area) || area == 0)
+        return;
+    /* Positive area in the y-down framebuffer is counter-clockwise in GL window coordinates. */
+    const bool front = is_front(ctx, area > 0);
+    if (ctx->polygon.cull_enabled) {
+        const GLenum cull = ctx->polygon.cull_face;
+        if (cull == GL_FRONT_AND_BACK || (cull == GL_FRONT && front) || (cull == GL_BACK && !front))
+            return;
+    }
+    if (!tri_finish(&g, area, ctx->polygon.provoking_vertex == GL_FIRST_VERTEX_CONVENTION, ctx->fb.width,
+                    ctx->fb.height))
+        return;
+    const struct vertex *const *v = g.v;
+    const struct plane_basis basis = g.basis;
     struct tri_shader ts;
     plane_setup(&ts.z, &basis, v[0]->win[2], v[1]->win[2], v[2]->win[2]);
     plane_setup(&ts.w, &basis, v[0]->win[3], v[1]->win[3], v[2]->win[3]);
@@ -321,17 +384,24 @@ void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const stru
             }
         }
     }
+    struct shade_rows rows = { ctx, &ts, front };
+    tri_rows(&g, shade_row, &rows);
+}
 
-    struct edge_step es[3];
-    for (int i = 0; i < 3; i++)
-        edge_step_init(&es[i], &e[i], py0);
-    for (int64_t y = py0; y <= py1; y++) {
-        int64_t lo = px0, hi = px1;
-        for (int i = 0; i < 3; i++) {
-            edge_step_bound(&es[i], &lo, &hi);
-            edge_step_next(&es[i]);
-        }
-        if (lo <= hi)
-            shade_run(ctx, &ts, front, (int)y, (int)lo, (int)hi);
-    }
+bool raster_triangle_cover(int fb_width, int fb_height, const struct vertex *v0, const struct vertex *v1,
+                           const struct vertex *v2, int nslots, const int *slots, struct plane *planes,
+                           void (*run)(void *data, int y, int x0, int x1), void *data)
+{
+    struct tri_geometry g;
+    g.v[0] = v0;
+    g.v[1] = v1;
+    g.v[2] = v2;
+    int64_t area;
+    if (!tri_snap(&g, &area) || area == 0 || !tri_finish(&g, area, false, fb_width, fb_height))
+        return false;
+    const struct vertex *const *v = g.v;
+    for (int k = 0; k < nslots; k++)
+        plane_setup(&planes[k], &g.basis, v[0]->vary[slots[k]], v[1]->vary[slots[k]], v[2]->vary[slots[k]]);
+    tri_rows(&g, run, data);
+    return true;
 }
