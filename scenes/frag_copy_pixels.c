@@ -1,5 +1,6 @@
-/* frag_copy_pixels — glCopyPixels of colour (overlapping source and destination, partly outside the
- * buffer, with zoom 2), of depth and of stencil. */
+/* frag_copy_pixels — glCopyPixels of colour (overlapping source and destination, a source partly
+ * outside the buffer, zooms 2, 1.5 x 0.75 and -1.25 x 1.3, one blended), of depth and of stencil. */
+#define GL_GLEXT_PROTOTYPES 1   /* glWindowPos (GL 1.4) */
 #include "frag_common.h"
 
 static void draw(void)
@@ -16,6 +17,16 @@ static void draw(void)
     glPixelZoom(2, 2);
     glWindowPos2i(90, 60);
     glCopyPixels(5, 5, 30, 25, GL_COLOR);
+    /* non-integer zooms: llvmpipe's top-down copy texture rounds its rows its own way */
+    glPixelZoom(1.5f, 0.75f);
+    glWindowPos2f(62.6f, 62.4f);
+    glCopyPixels(3, 2, 22, 30, GL_COLOR);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE);
+    glPixelZoom(-1.25f, 1.3f);
+    glWindowPos2i(158, 2);
+    glCopyPixels(8, 6, 40, 20, GL_COLOR);
+    glDisable(GL_BLEND);
     glPixelZoom(1, 1);
     /* depth: a ramp copied elsewhere, then revealed with a depth-tested quad */
     glEnable(GL_DEPTH_TEST);
@@ -44,6 +55,6 @@ static void draw(void)
 }
 
 const struct scene scene_frag_copy_pixels = {
-    .name = "frag_copy_pixels", .summary = "glCopyPixels colour (overlap, clipping, zoom 2), depth and stencil",
+    .name = "frag_copy_pixels", .summary = "glCopyPixels colour (overlap, clipped source, zooms 2, 1.5x0.75, -1.25x1.3 blended), depth and stencil",
     .width = 160, .height = 120, .depth_bits = 24, .stencil_bits = 8, .draw = draw,
 };
