@@ -235,6 +235,42 @@ GLAPI void GLAPIENTRY glDrawPixels(GLsizei width, GLsizei height, GLenum format,
     free(im.index);
 }
 
+/* llvmpipe's blit: the bytes go straight into the colour buffer, inside the scissor box; the colour
+ * mask, stencil and depth (a GL_NEVER test) do not apply (measured). */
+static void blit_color(struct gl_context *ctx, int x, int y, const struct image *im)
+{
+    struct framebuffer *fb = &ctx->fb;
+    int r[4];
+    fragment_scissor_rect(ctx, r);
+    for (int j = 0; j < im->height; j++) {
+        const int gl_y = y + j, row = fb->height - 1 - gl_y;
+        if (gl_y < 0 || gl_y >= fb->height || row < r[1] || row >= r[3])
+            continue;
+        for (int i = 0; i < im->width; i++) {
+            const int px = x + i;
+            if (px < 0 || px >= fb->width || px < r[0] || px >= r[2])
+                continue;
+            const float *src = im->rgba + ((size_t)j * (size_t)im->width + (size_t)i) * 4;
+            uint8_t *dst = fb->color + ((size_t)row * (size_t)fb->width + (size_t)px) * 4;
+            for (int c = 0; c < 4; c++)
+                dst[c] = (uint8_t)lrintf(src[c] * 255.0f);   /* the bytes read, unchanged */
+        }
+    }
+    ctx->fb_needs_flush = true;
+}
+
+/* Whether llvmpipe copies with a blit rather than its textured quad (measured with sources partly
+ * outside the buffer, docs/llvmpipe-measured.md): colour only, unzoomed, and no blending, alpha test,
+ * depth test (but GL_NEVER), fog, logic op other than GL_COPY, occlusion query or pixel transfer. */
+static bool copy_pixels_blits(const struct gl_context *ctx, GLenum type)
+{
+    const struct fragops_state *o = &ctx->ops;
+    return type == GL_COLOR && o->zoom_x == 1.0f && o->zoom_y == 1.0f && !o->blend && !o->alpha_test &&
+           !(ctx->fragment.depth_test && ctx->fragment.depth_func != GL_NEVER) && !ctx->fog.enabled &&
+           !(o->color_logic_op && o->logic_op != GL_COPY) && ctx->queries.active == 0 &&
+           !pixel_transfer_active(ctx);
+}
+
 GLAPI void GLAPIENTRY glCopyPixels(GLint srcx, GLint srcy, GLsizei width, GLsizei height, GLenum type)
 {
     GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
@@ -256,14 +292,15 @@ GLAPI void GLAPIENTRY glCopyPixels(GLint srcx, GLint srcy, GLsizei width, GLsize
         return;
     bitmap_cache_flush(ctx);
     polygon_stipple_validate(ctx);
-    /* Read the whole source first (it may overlap the destination).  Unzoomed, pixels outside the
-     * buffer are dropped: Mesa clips the source rectangle to the buffer and moves the destination
-     * with it.  Zoomed, llvmpipe copies the source into a texture of the full size whose texels
-     * outside the buffer read as zero (measured) and draws all of it at the raster position. */
-    const bool zoomed = ctx->ops.zoom_x != 1.0f || ctx->ops.zoom_y != 1.0f;
+    /* Read the whole source first (it may overlap the destination).  On llvmpipe's blit path the
+     * pixels outside the buffer are dropped: the source rectangle is clipped to the buffer and the
+     * destination moves with it.  On its textured-quad path the source goes into a texture of the full
+     * size whose texels outside the buffer read as zero (measured), all of it drawn at the raster
+     * position. */
+    const bool quad = !copy_pixels_blits(ctx, type);
     int x0 = srcx, y0 = srcy, x1 = srcx + width, y1 = srcy + height;
     int dx = round_half_away(ctx->ops.raster.win[0]), dy = round_half_away(ctx->ops.raster.win[1]);
-    if (!zoomed) {
+    if (!quad) {
         if (x0 < 0) { dx += -x0; x0 = 0; }
         if (y0 < 0) { dy += -y0; y0 = 0; }
         if (x1 > fb->width) x1 = fb->width;
@@ -289,7 +326,7 @@ GLAPI void GLAPIENTRY glCopyPixels(GLint srcx, GLint srcy, GLsizei width, GLsize
         for (int i = 0; i < w; i++) {
             const int sx = x0 + i;
             if (sx < 0 || sx >= fb->width || sy < 0 || sy >= fb->height)
-                continue;   /* zoomed only: stays zero */
+                continue;   /* quad path only: stays zero */
             const size_t s = row + (size_t)sx, d = (size_t)j * (size_t)w + (size_t)i;
             if (type == GL_COLOR) {
                 for (int c = 0; c < 4; c++)
@@ -305,9 +342,13 @@ GLAPI void GLAPIENTRY glCopyPixels(GLint srcx, GLint srcy, GLsizei width, GLsize
         if (type == GL_COLOR && pixel_transfer_active(ctx))
             pixel_transfer_rgba(ctx, im.rgba + (size_t)j * (size_t)w * 4, w);
     }
-    ctx->texture.copy_pixels = true;   /* glCopyPixels fragments are not textured (measured) */
-    draw_image(ctx, dx, dy, &im, true);
-    ctx->texture.copy_pixels = false;
+    if (quad) {
+        ctx->texture.copy_pixels = true;   /* glCopyPixels fragments are not textured (measured) */
+        draw_image(ctx, dx, dy, &im, true);
+        ctx->texture.copy_pixels = false;
+    } else {
+        blit_color(ctx, dx, dy, &im);
+    }
     free(im.rgba);
     free(im.depth);
     free(im.index);
