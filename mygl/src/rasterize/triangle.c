@@ -114,6 +114,26 @@ static inline void edge_step_next(struct edge_step *s)
     }
 }
 
+/* Hand every covered run of rows y0..y1 (inside the box px0..px1) to fn(data, y, x0, x1).  The edge
+ * bounds are exact integers, so starting the stepping at any row gives the runs that stepping there
+ * from the first row gives (the rasterizer threads start at their own bands). */
+static inline void covered_runs(const struct edge e[3], int64_t px0, int64_t px1, int64_t y0, int64_t y1,
+                                void (*fn)(void *data, int y, int x0, int x1), void *data)
+{
+    struct edge_step es[3];
+    for (int i = 0; i < 3; i++)
+        edge_step_init(&es[i], &e[i], y0);
+    for (int64_t y = y0; y <= y1; y++) {
+        int64_t lo = px0, hi = px1;
+        for (int i = 0; i < 3; i++) {
+            edge_step_bound(&es[i], &lo, &hi);
+            edge_step_next(&es[i]);
+        }
+        if (lo <= hi)
+            fn(data, (int)y, (int)lo, (int)hi);
+    }
+}
+
 /* The shared part of every attribute plane of one triangle (lp_state_setup.c's arithmetic). */
 struct plane_basis {
     float x0, y0;
@@ -205,7 +225,7 @@ static void shade_run(struct gl_context *ctx, struct span *sp, const struct tri_
 }
 
 /* One triangle's rows after setup: what every worker needs to shade its share. */
-struct tri_rows {
+struct tri_job {
     struct gl_context *ctx;
     const struct tri_shader *ts;
     const struct edge *e;          /* the three edges */
@@ -213,22 +233,22 @@ struct tri_rows {
     int64_t px0, px1, py0, py1;    /* the bounding box, clipped to the framebuffer */
 };
 
-/* Shade rows y0..y1 (inside the bounding box) with span sp.  The edge bounds are exact integers, so
- * starting the stepping at y0 gives the same runs as stepping there from the first row. */
-static void tri_rows_shade(const struct tri_rows *t, struct span *sp, int64_t y0, int64_t y1)
+/* Shade rows y0..y1 of a job with span sp. */
+struct tri_job_rows {
+    const struct tri_job *job;
+    struct span *sp;
+};
+
+static void tri_job_row(void *data, int y, int x0, int x1)
 {
-    struct edge_step es[3];
-    for (int i = 0; i < 3; i++)
-        edge_step_init(&es[i], &t->e[i], y0);
-    for (int64_t y = y0; y <= y1; y++) {
-        int64_t lo = t->px0, hi = t->px1;
-        for (int i = 0; i < 3; i++) {
-            edge_step_bound(&es[i], &lo, &hi);
-            edge_step_next(&es[i]);
-        }
-        if (lo <= hi)
-            shade_run(t->ctx, sp, t->ts, t->front, (int)y, (int)lo, (int)hi);
-    }
+    const struct tri_job_rows *r = data;
+    shade_run(r->job->ctx, r->sp, r->job->ts, r->job->front, y, x0, x1);
+}
+
+static void tri_job_shade(const struct tri_job *t, struct span *sp, int64_t y0, int64_t y1)
+{
+    struct tri_job_rows rows = { t, sp };
+    covered_runs(t->e, t->px0, t->px1, y0, y1, tri_job_row, &rows);
 }
 
 /* Rows are dealt out in bands of TRI_BAND_ROWS, band b to worker b % workers: each framebuffer row
@@ -236,14 +256,14 @@ static void tri_rows_shade(const struct tri_rows *t, struct span *sp, int64_t y0
  * thread count.  A band is an even number of rows, keeping each 2x2 quad's two rows together. */
 enum { TRI_BAND_ROWS = 8, TRI_PARALLEL_MIN_PIXELS = 4096 };
 
-static void tri_rows_worker(void *arg, int worker, int workers, struct span *sp)
+static void tri_job_worker(void *arg, int worker, int workers, struct span *sp)
 {
-    const struct tri_rows *t = arg;
+    const struct tri_job *t = arg;
     const int64_t first = t->py0 - (t->py0 % TRI_BAND_ROWS);   /* bands are aligned to framebuffer rows */
     for (int64_t b = first + (int64_t)worker * TRI_BAND_ROWS; b <= t->py1; b += (int64_t)workers * TRI_BAND_ROWS) {
         const int64_t y0 = b < t->py0 ? t->py0 : b;
         const int64_t y1 = b + TRI_BAND_ROWS - 1 < t->py1 ? b + TRI_BAND_ROWS - 1 : t->py1;
-        tri_rows_shade(t, sp, y0, y1);
+        tri_job_shade(t, sp, y0, y1);
     }
 }
 
@@ -266,50 +286,43 @@ static bool is_front(const struct gl_context *ctx, bool ccw)
     return (ctx->polygon.front_face == GL_CCW) == ccw;
 }
 
-void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const struct vertex *v1,
-                     const struct vertex *v2, const struct vertex *provoking)
-{
+/* The state-free part of a triangle's setup: snapped positions, edges, bounding box and the plane
+ * basis, in the vertex order setup uses after making the area positive. */
+struct tri_geometry {
+    const struct vertex *v[3];
     int64_t X[3], Y[3];
-    const struct vertex *v[3] = { v0, v1, v2 };
-    /* Polygon offset on the draw path is per vertex, before setup (polygon_offset.c). */
-    struct vertex offset_copy[3];
-    const bool pipeline = fragops_needs_pipeline(ctx);
-    if (pipeline && (ctx->ops.offset_fill) && !ctx->ops.raster_non_polygon) {
-        offset_copy[0] = *v0;
-        offset_copy[1] = *v1;
-        offset_copy[2] = *v2;
-        polygon_offset_vertices(ctx, GL_FILL, &offset_copy[0], &offset_copy[1], &offset_copy[2]);
-        v[0] = &offset_copy[0];
-        v[1] = &offset_copy[1];
-        v[2] = &offset_copy[2];
-    }
-    for (int i = 0; i < 3; i++)
-        if (!snap(v[i]->win[0], &X[i]) || !snap(v[i]->win[1], &Y[i]))
-            return;
+    struct edge e[3];
+    int64_t px0, px1, py0, py1;
+    struct plane_basis basis;
+};
 
-    int64_t area = (X[0] - X[1]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[0] - Y[1]);
-    if (area == 0)
-        return;
-    /* Positive area in the y-down framebuffer is counter-clockwise in GL window coordinates. */
-    const bool front = is_front(ctx, area > 0);
-    if (ctx->polygon.cull_enabled) {
-        const GLenum cull = ctx->polygon.cull_face;
-        if (cull == GL_FRONT_AND_BACK || (cull == GL_FRONT && front) || (cull == GL_BACK && !front))
-            return;
-    }
+/* Snap the vertices and compute the signed fixed-point area; false if a position is out of range. */
+static bool tri_snap(struct tri_geometry *g, int64_t *area)
+{
+    for (int i = 0; i < 3; i++)
+        if (!snap(g->v[i]->win[0], &g->X[i]) || !snap(g->v[i]->win[1], &g->Y[i]))
+            return false;
+    const int64_t *X = g->X, *Y = g->Y;
+    *area = (X[0] - X[1]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[0] - Y[1]);
+    return true;
+}
+
+/* Make the area positive, then the edges, the box clipped to the buffer and the plane basis; false
+ * if no pixel of the buffer can be covered. */
+static bool tri_finish(struct tri_geometry *g, int64_t area, bool first_provoking, int fb_width, int fb_height)
+{
+    int64_t *X = g->X, *Y = g->Y;
     if (area < 0) {
         /* llvmpipe makes every triangle positive by swapping v0 and v1 (last-vertex provoking) or
          * v1 and v2 (first-vertex provoking); attributes see the swapped order too. */
-        const int a = ctx->polygon.provoking_vertex == GL_FIRST_VERTEX_CONVENTION ? 1 : 0;
+        const int a = first_provoking ? 1 : 0;
         const int b = a + 1;
-        const struct vertex *tv = v[a]; v[a] = v[b]; v[b] = tv;
+        const struct vertex *tv = g->v[a]; g->v[a] = g->v[b]; g->v[b] = tv;
         int64_t t = X[a]; X[a] = X[b]; X[b] = t;
         t = Y[a]; Y[a] = Y[b]; Y[b] = t;
-        area = -area;
     }
 
     /* Edge functions with the bottom-left fill rule (bottom_edge_rule = 1). */
-    struct edge e[3];
     for (int i = 0; i < 3; i++) {
         const int j = (i + 1) % 3;
         int64_t dcdx = Y[i] - Y[j];
@@ -317,9 +330,9 @@ void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const stru
         int64_t c = dcdx * X[i] - dcdy * Y[i];
         if (dcdx < 0 || (dcdx == 0 && dcdy < 0))
             c += 1;
-        e[i].c = c;
-        e[i].dcdx = dcdx * 256;
-        e[i].dcdy = dcdy * 256;
+        g->e[i].c = c;
+        g->e[i].dcdx = dcdx * 256;
+        g->e[i].dcdy = dcdy * 256;
     }
 
     /* Pixel bounding box, clipped to the framebuffer. */
@@ -330,16 +343,19 @@ void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const stru
         if (Y[i] < ymin) ymin = Y[i];
         if (Y[i] > ymax) ymax = Y[i];
     }
-    int64_t px0 = floor_div(xmin, 256), px1 = floor_div(xmax + 255, 256);
-    int64_t py0 = floor_div(ymin, 256), py1 = floor_div(ymax + 255, 256);
-    if (px0 < 0) px0 = 0;
-    if (py0 < 0) py0 = 0;
-    if (px1 > ctx->fb.width - 1) px1 = ctx->fb.width - 1;
-    if (py1 > ctx->fb.height - 1) py1 = ctx->fb.height - 1;
-    if (px0 > px1 || py0 > py1)
-        return;
+    g->px0 = floor_div(xmin, 256);
+    g->px1 = floor_div(xmax + 255, 256);
+    g->py0 = floor_div(ymin, 256);
+    g->py1 = floor_div(ymax + 255, 256);
+    if (g->px0 < 0) g->px0 = 0;
+    if (g->py0 < 0) g->py0 = 0;
+    if (g->px1 > fb_width - 1) g->px1 = fb_width - 1;
+    if (g->py1 > fb_height - 1) g->py1 = fb_height - 1;
+    if (g->px0 > g->px1 || g->py0 > g->py1)
+        return false;
 
     /* Attribute planes from the float window positions. */
+    const struct vertex *const *v = g->v;
     const float x0 = v[0]->win[0], y0 = v[0]->win[1];
     const float dx01 = x0 - v[1]->win[0], dy01 = y0 - v[1]->win[1];
     const float dx20 = v[2]->win[0] - x0, dy20 = v[2]->win[1] - y0;
@@ -347,6 +363,50 @@ void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const stru
     const struct plane_basis basis = {
         x0, y0, dx01 * ooa, dy01 * ooa, dx20 * ooa, dy20 * ooa,
     };
+    g->basis = basis;
+    return true;
+}
+
+/* Hand every covered run of the triangle, row by row, to fn(data, y, x0, x1). */
+static void tri_rows(const struct tri_geometry *g, void (*fn)(void *data, int y, int x0, int x1), void *data)
+{
+    covered_runs(g->e, g->px0, g->px1, g->py0, g->py1, fn, data);
+}
+
+void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const struct vertex *v1,
+                     const struct vertex *v2, const struct vertex *provoking)
+{
+    struct tri_geometry g;
+    g.v[0] = v0;
+    g.v[1] = v1;
+    g.v[2] = v2;
+    /* Polygon offset on the draw path is per vertex, before setup (polygon_offset.c). */
+    struct vertex offset_copy[3];
+    const bool pipeline = fragops_needs_pipeline(ctx);
+    if (pipeline && (ctx->ops.offset_fill) && !ctx->ops.raster_non_polygon) {
+        offset_copy[0] = *v0;
+        offset_copy[1] = *v1;
+        offset_copy[2] = *v2;
+        polygon_offset_vertices(ctx, GL_FILL, &offset_copy[0], &offset_copy[1], &offset_copy[2]);
+        g.v[0] = &offset_copy[0];
+        g.v[1] = &offset_copy[1];
+        g.v[2] = &offset_copy[2];
+    }
+    int64_t area;
+    if (!tri_snap(&g, &area) || area == 0)
+        return;
+    /* Positive area in the y-down framebuffer is counter-clockwise in GL window coordinates. */
+    const bool front = is_front(ctx, area > 0);
+    if (ctx->polygon.cull_enabled) {
+        const GLenum cull = ctx->polygon.cull_face;
+        if (cull == GL_FRONT_AND_BACK || (cull == GL_FRONT && front) || (cull == GL_BACK && !front))
+            return;
+    }
+    if (!tri_finish(&g, area, ctx->polygon.provoking_vertex == GL_FIRST_VERTEX_CONVENTION, ctx->fb.width,
+                    ctx->fb.height))
+        return;
+    const struct vertex *const *v = g.v;
+    const struct plane_basis basis = g.basis;
     struct tri_shader ts;
     plane_setup(&ts.z, &basis, v[0]->win[2], v[1]->win[2], v[2]->win[2]);
     plane_setup(&ts.w, &basis, v[0]->win[3], v[1]->win[3], v[2]->win[3]);
@@ -379,10 +439,28 @@ void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const stru
         }
     }
 
-    const struct tri_rows rows = { ctx, &ts, e, front, px0, px1, py0, py1 };
-    struct raster_pool *pool = tri_pool(ctx, px1 - px0 + 1, py1 - py0 + 1);
+    const struct tri_job job = { ctx, &ts, g.e, front, g.px0, g.px1, g.py0, g.py1 };
+    struct raster_pool *pool = tri_pool(ctx, g.px1 - g.px0 + 1, g.py1 - g.py0 + 1);
     if (pool)
-        raster_pool_run(pool, tri_rows_worker, (void *)&rows, ctx->span);
+        raster_pool_run(pool, tri_job_worker, (void *)&job, ctx->span);
     else
-        tri_rows_shade(&rows, ctx->span, py0, py1);
+        tri_job_shade(&job, ctx->span, g.py0, g.py1);
+}
+
+bool raster_triangle_cover(int fb_width, int fb_height, const struct vertex *v0, const struct vertex *v1,
+                           const struct vertex *v2, int nslots, const int *slots, struct plane *planes,
+                           void (*run)(void *data, int y, int x0, int x1), void *data)
+{
+    struct tri_geometry g;
+    g.v[0] = v0;
+    g.v[1] = v1;
+    g.v[2] = v2;
+    int64_t area;
+    if (!tri_snap(&g, &area) || area == 0 || !tri_finish(&g, area, false, fb_width, fb_height))
+        return false;
+    const struct vertex *const *v = g.v;
+    for (int k = 0; k < nslots; k++)
+        plane_setup(&planes[k], &g.basis, v[0]->vary[slots[k]], v[1]->vary[slots[k]], v[2]->vary[slots[k]]);
+    tri_rows(&g, run, data);
+    return true;
 }

@@ -1,5 +1,6 @@
 /* enable.c — glEnable, glDisable and glIsEnabled for the capabilities mygl implements. */
 #include "context/context.h"
+#include "pixel/pixel_path.h"
 #include "state/enable.h"
 
 /* The boolean behind a capability, or NULL if mygl does not know it. */
@@ -63,6 +64,8 @@ bool enable_set(struct gl_context *ctx, GLenum cap, bool value)
     if (*flag == value)
         return true;
     FLUSH_VERTICES(ctx);
+    if (cap == GL_SCISSOR_TEST)
+        bitmap_cache_flush(ctx);   /* st draws its bitmap cache before the scissor enable changes (measured) */
     *flag = value;
     lighting_enable_changed(ctx, cap);
     return true;
