@@ -140,12 +140,23 @@ MYGL_EXPORT void GLAPIENTRY OSMesaDestroyContext(OSMesaContext c)
     free(c);
 }
 
-/* Which (format, type) pairs this build can render into; the others are refused as OSMesa refuses. */
-static bool format_type_supported(GLenum format, GLenum type)
+/* The buffer storage of a (format, type) pair, as osmesa_choose_format maps it (measured with
+ * tests/buffer_types): RGBA, BGRA, ARGB and RGB take GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT and GL_FLOAT,
+ * RGB_565 only GL_UNSIGNED_SHORT_5_6_5; OSMESA_BGR and OSMESA_COLOR_INDEX nothing. */
+static bool format_type_storage(GLenum format, GLenum type, enum fb_color_type *out)
 {
-    if (type != GL_UNSIGNED_BYTE)
+    if (format == OSMESA_RGB_565) {
+        *out = FB_COLOR_B5G6R5;
+        return type == GL_UNSIGNED_SHORT_5_6_5;
+    }
+    if (format != OSMESA_RGBA && format != OSMESA_BGRA && format != OSMESA_ARGB && format != OSMESA_RGB)
         return false;
-    return format == OSMESA_RGBA || format == OSMESA_BGRA || format == OSMESA_ARGB || format == OSMESA_RGB;
+    switch (type) {
+    case GL_UNSIGNED_BYTE:  *out = FB_COLOR_UNORM8; return true;
+    case GL_UNSIGNED_SHORT: *out = FB_COLOR_UNORM16; return true;
+    case GL_FLOAT:          *out = FB_COLOR_FLOAT32; return true;
+    default:                return false;
+    }
 }
 
 MYGL_EXPORT GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext c, void *buffer, GLenum type,
@@ -164,7 +175,8 @@ MYGL_EXPORT GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext c, void *buffer
 
     struct gl_context *ctx = c->gl;
     struct osmesa_binding *b = &ctx->osmesa;
-    if (!format_type_supported(b->format, type)) {
+    enum fb_color_type color_type;
+    if (!format_type_storage(b->format, type, &color_type)) {
         fprintf(stderr, "mygl: OSMesaMakeCurrent(): unsupported format/type (format 0x%x, type 0x%x)\n",
                 b->format, type);
         return GL_FALSE;
@@ -174,13 +186,14 @@ MYGL_EXPORT GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext c, void *buffer
     if (old)
         immediate_flush(old);
 
-    if (ctx->fb.width != width || ctx->fb.height != height || !ctx->fb.color) {
-        if (!framebuffer_resize(&ctx->fb, width, height, b->depth_bits, b->stencil_bits))
+    if (ctx->fb.width != width || ctx->fb.height != height || !ctx->fb.color || ctx->fb.color_type != color_type) {
+        if (!framebuffer_resize(&ctx->fb, width, height, b->depth_bits, b->stencil_bits, color_type))
             return GL_FALSE;
         if (b->accum_bits && !framebuffer_add_accum(&ctx->fb))
             return GL_FALSE;
         free(b->depth_copy);
         b->depth_copy = NULL;
+        ctx->fb.no_alpha = b->format == OSMESA_RGB && color_type != FB_COLOR_UNORM8;
     }
     b->buffer = buffer;
     b->type = type;

@@ -12,6 +12,8 @@
 #include "fragment/fragment.h"
 #include "context/context.h"
 #include "rasterize/span_kernels.h"
+#include "framebuffer/color_wide.h"
+#include "fragment/logic_op.h"
 
 static inline int mulnorm(int a, int b)
 {
@@ -63,31 +65,7 @@ static inline int blend_channel(GLenum eq, GLenum fs, GLenum fd, int ch, const u
     }
 }
 
-static inline unsigned logic_op(GLenum op, unsigned s, unsigned d)
-{
-    unsigned r;
-    switch (op) {
-    case GL_CLEAR:         r = 0; break;
-    case GL_SET:           r = 255; break;
-    case GL_COPY:          r = s; break;
-    case GL_COPY_INVERTED: r = ~s; break;
-    case GL_NOOP:          r = d; break;
-    case GL_INVERT:        r = ~d; break;
-    case GL_AND:           r = s & d; break;
-    case GL_NAND:          r = ~(s & d); break;
-    case GL_OR:            r = s | d; break;
-    case GL_NOR:           r = ~(s | d); break;
-    case GL_XOR:           r = s ^ d; break;
-    case GL_EQUIV:         r = ~(s ^ d); break;
-    case GL_AND_REVERSE:   r = s & ~d; break;
-    case GL_AND_INVERTED:  r = ~s & d; break;
-    case GL_OR_REVERSE:    r = s | ~d; break;
-    default:               r = ~s | d; break;   /* GL_OR_INVERTED */
-    }
-    return r & 255u;
-}
-
-void fragment_write_color(struct gl_context *ctx, struct span *sp)
+static void write_color_rgba8(struct gl_context *ctx, struct span *sp)
 {
     struct framebuffer *fb = &ctx->fb;
     const struct fragops_state *o = &ctx->ops;
@@ -122,7 +100,7 @@ void fragment_write_color(struct gl_context *ctx, struct span *sp)
         unsigned char r[4];
         if (logic) {
             for (int ch = 0; ch < 4; ch++)
-                r[ch] = (unsigned char)logic_op(o->logic_op, s[ch], dst[ch]);
+                r[ch] = (unsigned char)logic_op_bits(o->logic_op, s[ch], dst[ch], 255u);
         } else if (blend) {
             for (int ch = 0; ch < 3; ch++)
                 r[ch] = (unsigned char)blend_channel(o->blend_eq_rgb, o->blend_src_rgb, o->blend_dst_rgb, ch,
@@ -140,5 +118,25 @@ void fragment_write_color(struct gl_context *ctx, struct span *sp)
                 if (mask[ch])
                     dst[ch] = r[ch];
         }
+    }
+}
+
+/* The buffer's type picks the path once per span: RGBA8 above; 565 is blended like RGBA8 on its
+ * 8-bit view and then truncated to 5/6 bits (llvmpipe packs its 8-bit result with shifts: measured,
+ * RNE(c * 31) differs); GL_UNSIGNED_SHORT and GL_FLOAT in color_write_wide.c. */
+void fragment_write_color(struct gl_context *ctx, struct span *sp)
+{
+    switch (ctx->fb.color_type) {
+    case FB_COLOR_UNORM8:
+        write_color_rgba8(ctx, sp);
+        return;
+    case FB_COLOR_B5G6R5:
+        write_color_rgba8(ctx, sp);
+        color_wide_b5g6r5_from_view(&ctx->fb, (size_t)sp->y * (size_t)ctx->fb.width + (size_t)sp->x,
+                                    sp->count, sp->live);
+        return;
+    default:
+        fragment_write_color_wide(ctx, sp);
+        return;
     }
 }

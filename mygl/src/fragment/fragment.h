@@ -28,6 +28,9 @@ void fragment_polygon_stipple(struct gl_context *ctx, struct span *sp);
 void fragment_alpha_test(struct gl_context *ctx, struct span *sp);
 void fragment_depth_stencil(struct gl_context *ctx, struct span *sp);   /* depth_stencil.c */
 void fragment_write_color(struct gl_context *ctx, struct span *sp);     /* color_write.c */
+/* The same for GL_UNSIGNED_SHORT, GL_FLOAT and 565 buffers (color_write_wide.c); fragment_write_color()
+ * hands the span over once, by the buffer's type. */
+void fragment_write_color_wide(struct gl_context *ctx, struct span *sp);
 
 /* The scissor rectangle clipped to the buffer, in y-down rows: x0, y0, x1, y1 (exclusive ends).
  * Without the scissor test it is the whole buffer. */

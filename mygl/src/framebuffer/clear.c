@@ -15,6 +15,7 @@
 #include "pixel/pixel_path.h"
 #include "fragment/fragment.h"
 #include "framebuffer/accum.h"
+#include "framebuffer/color_wide.h"
 
 #include <math.h>
 #include <string.h>
@@ -51,6 +52,18 @@ static uint32_t quad_clear_depth(const struct framebuffer *fb, double d)
     return fb->depth_bits == 16 ? fragment_z_to_z16(z) : fragment_z_to_z24(z);
 }
 
+/* GL_UNSIGNED_SHORT, GL_FLOAT and 565 buffers: the clear colour packed once (color_wide.c: 16 bits
+ * round ties up, float keeps it unclamped), then stored under the colour mask. */
+static void clear_wide(struct framebuffer *fb, const float color[4], const GLboolean *cm, const int r[4])
+{
+    uint32_t raw[4];
+    color_wide_clear_raw(fb, color, raw);
+    const unsigned char mask[4] = { cm[0] != 0, cm[1] != 0, cm[2] != 0, cm[3] != 0 };
+    for (int y = r[1]; y < r[3]; y++)
+        for (int x = r[0]; x < r[2]; x++)
+            color_wide_store_raw(fb, (size_t)y * (size_t)fb->width + (size_t)x, raw, mask);
+}
+
 GLAPI void GLAPIENTRY glClear(GLbitfield mask)
 {
     GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
@@ -74,7 +87,9 @@ GLAPI void GLAPIENTRY glClear(GLbitfield mask)
     const size_t w = (size_t)fb->width;
 
     const GLboolean *cm = o->color_mask;
-    if ((mask & GL_COLOR_BUFFER_BIT) && (cm[0] || cm[1] || cm[2] || cm[3])) {
+    if ((mask & GL_COLOR_BUFFER_BIT) && (cm[0] || cm[1] || cm[2] || cm[3]) && fb->color_type != FB_COLOR_UNORM8) {
+        clear_wide(fb, ctx->clear.color, cm, r);
+    } else if ((mask & GL_COLOR_BUFFER_BIT) && (cm[0] || cm[1] || cm[2] || cm[3])) {
         unsigned char px[4];
         for (int k = 0; k < 4; k++)
             px[k] = float_to_unorm8(clampf01(ctx->clear.color[k]));

@@ -6,6 +6,8 @@
 void framebuffer_free(struct framebuffer *fb)
 {
     free(fb->color);
+    free(fb->wide);
+    fb->wide = NULL;
     free(fb->depth);
     free(fb->stencil);
     free(fb->accum);
@@ -16,14 +18,17 @@ void framebuffer_free(struct framebuffer *fb)
     fb->width = fb->height = 0;
 }
 
-bool framebuffer_resize(struct framebuffer *fb, int width, int height, int depth_bits, int stencil_bits)
+bool framebuffer_resize(struct framebuffer *fb, int width, int height, int depth_bits, int stencil_bits,
+                        enum fb_color_type color_type)
 {
     framebuffer_free(fb);
     const size_t n = (size_t)width * (size_t)height;
     fb->color = calloc(n, 4);
     fb->depth = depth_bits ? calloc(n, sizeof(uint32_t)) : NULL;
     fb->stencil = stencil_bits ? calloc(n, 1) : NULL;
-    if (!fb->color || (depth_bits && !fb->depth) || (stencil_bits && !fb->stencil)) {
+    const int wide_bpp = framebuffer_wide_bpp(color_type);
+    fb->wide = wide_bpp ? calloc(n, (size_t)wide_bpp) : NULL;
+    if (!fb->color || (wide_bpp && !fb->wide) || (depth_bits && !fb->depth) || (stencil_bits && !fb->stencil)) {
         framebuffer_free(fb);
         return false;
     }
@@ -31,6 +36,7 @@ bool framebuffer_resize(struct framebuffer *fb, int width, int height, int depth
     fb->height = height;
     fb->depth_bits = depth_bits;
     fb->stencil_bits = stencil_bits;
+    fb->color_type = color_type;
     return true;
 }
 

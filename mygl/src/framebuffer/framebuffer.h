@@ -4,6 +4,10 @@
  * memory on glFlush/glFinish (llvmpipe-facts §7).
  *
  *   color   RGBA8, 4 bytes per pixel, row 0 = top
+ *   wide    for OSMesa's GL_UNSIGNED_SHORT, GL_FLOAT and 565 buffers (color_type != FB_COLOR_UNORM8),
+ *           the buffer llvmpipe renders into: R16G16B16A16_UNORM (4 uint16), R32G32B32A32_FLOAT
+ *           (4 floats) or B5G6R5_UNORM (one uint16: B in the low 5 bits), row 0 = top.  `color` then
+ *           holds its 8-bit view (each write converts, color_formats.h) for the paths that read bytes.
  *   depth   one uint32 per pixel: Z24 in the low 24 bits, or Z16 in the low 16 bits
  *   stencil one byte per pixel
  */
@@ -13,9 +17,19 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+enum fb_color_type {
+    FB_COLOR_UNORM8 = 0,   /* GL_UNSIGNED_BYTE buffers: only `color` */
+    FB_COLOR_UNORM16,      /* GL_UNSIGNED_SHORT */
+    FB_COLOR_FLOAT32,      /* GL_FLOAT */
+    FB_COLOR_B5G6R5,       /* OSMESA_RGB_565 with GL_UNSIGNED_SHORT_5_6_5 */
+};
+
 struct framebuffer {
     int width, height;
     uint8_t *color;
+    enum fb_color_type color_type;
+    void *wide;            /* NULL for FB_COLOR_UNORM8 */
+    bool no_alpha;         /* OSMESA_RGB with a wide type: three channels, alpha reads 1 */
     uint32_t *depth;       /* NULL when depth_bits == 0 */
     uint8_t *stencil;      /* NULL when stencil_bits == 0 */
     int16_t *accum;        /* RGBA_SNORM16 accumulation buffer (4 per pixel), NULL without one */
@@ -24,7 +38,8 @@ struct framebuffer {
 };
 
 /* (Re)allocate for a size; contents start zeroed.  Returns false when out of memory. */
-bool framebuffer_resize(struct framebuffer *fb, int width, int height, int depth_bits, int stencil_bits);
+bool framebuffer_resize(struct framebuffer *fb, int width, int height, int depth_bits, int stencil_bits,
+                        enum fb_color_type color_type);
 /* Give the framebuffer an accumulation buffer (zeroed) of its current size. */
 bool framebuffer_add_accum(struct framebuffer *fb);
 void framebuffer_free(struct framebuffer *fb);
@@ -32,6 +47,12 @@ void framebuffer_free(struct framebuffer *fb);
 static inline uint32_t framebuffer_depth_max(const struct framebuffer *fb)
 {
     return fb->depth_bits == 16 ? 0xffffu : 0xffffffu;
+}
+
+/* Bytes per pixel of the wide buffer (0 for FB_COLOR_UNORM8). */
+static inline int framebuffer_wide_bpp(enum fb_color_type t)
+{
+    return t == FB_COLOR_UNORM16 ? 8 : t == FB_COLOR_FLOAT32 ? 16 : t == FB_COLOR_B5G6R5 ? 2 : 0;
 }
 
 #endif

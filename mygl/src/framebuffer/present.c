@@ -34,9 +34,41 @@ static void write_row(uint8_t *dst, const uint8_t *src, int width, GLenum format
     }
 }
 
-static int bytes_per_pixel(GLenum format)
+static int bytes_per_pixel(GLenum format, GLenum type)
 {
-    return format == OSMESA_RGB ? 3 : 4;
+    switch (type) {
+    case GL_UNSIGNED_SHORT:         return format == OSMESA_RGB ? 6 : 8;
+    case GL_FLOAT:                  return format == OSMESA_RGB ? 12 : 16;
+    case GL_UNSIGNED_SHORT_5_6_5:   return 2;
+    default:                        return format == OSMESA_RGB ? 3 : 4;
+    }
+}
+
+/* A wide buffer's row (color_wide.c).  OSMesa maps RGBA, BGRA and ARGB alike to R16G16B16A16 or
+ * R32G32B32A32 (measured: the three give identical user buffers, red first), RGB to 3 channels. */
+static void write_wide_row(uint8_t *dst, const struct framebuffer *fb, int fb_row, int width, GLenum format)
+{
+    const int channels = format == OSMESA_RGB ? 3 : 4;
+    const size_t first = (size_t)fb_row * (size_t)fb->width;
+    switch (fb->color_type) {
+    case FB_COLOR_UNORM16: {
+        const uint16_t *src = (const uint16_t *)fb->wide + first * 4;
+        for (int x = 0; x < width; x++, src += 4, dst += (size_t)channels * 2)
+            memcpy(dst, src, (size_t)channels * 2);
+        break;
+    }
+    case FB_COLOR_FLOAT32: {
+        const float *src = (const float *)fb->wide + first * 4;
+        for (int x = 0; x < width; x++, src += 4, dst += (size_t)channels * 4)
+            memcpy(dst, src, (size_t)channels * 4);
+        break;
+    }
+    case FB_COLOR_B5G6R5:
+        memcpy(dst, (const uint16_t *)fb->wide + first, (size_t)width * 2);
+        break;
+    default:
+        break;
+    }
 }
 
 bool present_depth_copy(struct gl_context *ctx)
@@ -76,11 +108,15 @@ void present_flush(struct gl_context *ctx)
     if (b->buffer && fb->color) {
         const int width = b->width < fb->width ? b->width : fb->width;
         const int height = b->height < fb->height ? b->height : fb->height;
-        const size_t stride = (size_t)(b->row_length ? b->row_length : b->width) * bytes_per_pixel(b->format);
+        const size_t stride = (size_t)(b->row_length ? b->row_length : b->width) * bytes_per_pixel(b->format, b->type);
         for (int gl_row = 0; gl_row < height; gl_row++) {
             const uint8_t *src = fb->color + (size_t)(fb->height - 1 - gl_row) * fb->width * 4;
             const int dst_row = b->y_up ? gl_row : height - 1 - gl_row;
-            write_row((uint8_t *)b->buffer + (size_t)dst_row * stride, src, width, b->format);
+            uint8_t *dst = (uint8_t *)b->buffer + (size_t)dst_row * stride;
+            if (fb->color_type != FB_COLOR_UNORM8)
+                write_wide_row(dst, fb, fb->height - 1 - gl_row, width, b->format);
+            else
+                write_row(dst, src, width, b->format);
         }
     }
     if (b->depth_copy)

@@ -6,6 +6,8 @@
 #include "context/context.h"
 #include "pixel/pixel_path.h"
 #include "framebuffer/read_pixels.h"
+#include "framebuffer/color_formats.h"
+#include "framebuffer/color_wide.h"
 
 #include <string.h>
 
@@ -24,6 +26,7 @@ static int type_size(GLenum type)
 {
     switch (type) {
     case GL_UNSIGNED_BYTE: return 1;
+    case GL_UNSIGNED_SHORT: return 2;
     case GL_FLOAT: return 4;
     default: return 0;
     }
@@ -73,6 +76,82 @@ static bool is_pixel_type(GLenum type)
         return true;
     default:
         return false;
+    }
+}
+
+/* One source pixel in the three destination types, as Mesa 22.3 converts each buffer type (measured,
+ * docs/llvmpipe-measured.md "Buffer types"): an 8-bit channel b reads b / 255 as float and b * 257 as
+ * ushort; a 16-bit channel s reads s * (1/65535) and (s * 255 + 32767) / 65535 as a byte; a float
+ * channel is clamped to [0, 1] and rounded to nearest even (c * 65535, c * 255); 5/6-bit channels go
+ * through their float value.  Luminance is R + G + B clamped to 1. */
+struct read_pixel {
+    float f[5];
+    uint16_t us[5];
+    uint8_t ub[5];
+};
+
+static void read_source_pixel(const struct framebuffer *fb, size_t index, struct read_pixel *p)
+{
+    if (fb->color_type == FB_COLOR_UNORM8) {
+        const unsigned char *px = fb->color + index * 4;
+        for (int c = 0; c < 4; c++) {
+            p->ub[c] = px[c];
+            p->us[c] = (uint16_t)(px[c] * 257u);
+            p->f[c] = (float)px[c] * (1.0f / 255.0f);
+        }
+    } else if (fb->color_type == FB_COLOR_UNORM16) {
+        uint32_t raw[4];
+        color_wide_load_raw(fb, index, raw);
+        for (int c = 0; c < 4; c++) {
+            p->us[c] = (uint16_t)raw[c];
+            p->ub[c] = unorm16_to_unorm8((uint16_t)raw[c]);
+            p->f[c] = unorm16_to_float((uint16_t)raw[c]);
+        }
+    } else {
+        float v[4];
+        color_wide_load(fb, index, v);
+        for (int c = 0; c < 4; c++) {
+            p->f[c] = color_clamp01(v[c]);
+            p->us[c] = (uint16_t)__builtin_lrintf(p->f[c] * 65535.0f);
+            p->ub[c] = (uint8_t)__builtin_lrintf(p->f[c] * 255.0f);
+        }
+        if (fb->color_type == FB_COLOR_B5G6R5)   /* bytes by bit replication: the 8-bit view */
+            memcpy(p->ub, fb->color + index * 4, 4);
+    }
+    const int lum8 = p->ub[0] + p->ub[1] + p->ub[2];
+    p->ub[4] = (uint8_t)(lum8 > 255 ? 255 : lum8);
+    const unsigned lum16 = (unsigned)p->us[0] + p->us[1] + p->us[2];
+    p->us[4] = (uint16_t)(lum16 > 65535u ? 65535u : lum16);
+    float lum = p->f[0] + p->f[1] + p->f[2];
+    p->f[4] = lum > 1.0f ? 1.0f : lum;
+}
+
+/* Reads through read_source_pixel(): GL_UNSIGNED_SHORT destinations and the wide buffers. */
+static void read_generic(const struct framebuffer *fb, int x, int y, int width, int height, int comps,
+                         const int ch[4], GLenum type, unsigned char *base, size_t stride, size_t bpp)
+{
+    for (int j = 0; j < height; j++) {
+        const int gy = y + j;
+        if (gy < 0 || gy >= fb->height)
+            continue;
+        const size_t row = (size_t)(fb->height - 1 - gy) * (size_t)fb->width;
+        unsigned char *dst_row = base + (size_t)j * stride;
+        for (int i = 0; i < width; i++) {
+            const int gx = x + i;
+            if (gx < 0 || gx >= fb->width)
+                continue;
+            struct read_pixel p;
+            read_source_pixel(fb, row + (size_t)gx, &p);
+            unsigned char *dst = dst_row + (size_t)i * bpp;
+            for (int c = 0; c < comps; c++) {
+                if (type == GL_UNSIGNED_BYTE)
+                    dst[c] = p.ub[ch[c]];
+                else if (type == GL_UNSIGNED_SHORT)
+                    memcpy(dst + (size_t)c * 2, &p.us[ch[c]], 2);
+                else
+                    memcpy(dst + (size_t)c * 4, &p.f[ch[c]], 4);
+            }
+        }
     }
 }
 
@@ -132,6 +211,10 @@ GLAPI void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei heig
     int ch[4];
     format_channels(format, ch);
     const struct framebuffer *fb = &ctx->fb;
+    if (type == GL_UNSIGNED_SHORT || fb->color_type != FB_COLOR_UNORM8) {
+        read_generic(fb, x, y, width, height, comps, ch, type, base, stride, bpp);
+        return;
+    }
     for (int j = 0; j < height; j++) {
         const int gy = y + j;
         if (gy < 0 || gy >= fb->height)

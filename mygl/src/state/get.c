@@ -46,6 +46,19 @@ static bool fragment_colors_clamped(const struct gl_context *ctx)
     return ctx->fragment.clamp_fragment_color != GL_FALSE;
 }
 
+/* GL_RED_BITS .. GL_ALPHA_BITS of the bound buffer (measured): 8, 16 or 32 per channel by type, 5/6/5/0
+ * for RGB_565, and no alpha bits for OSMESA_RGB. */
+static int color_bits(const struct gl_context *ctx, GLenum pname)
+{
+    const bool alpha = pname == GL_ALPHA_BITS;
+    switch (ctx->fb.color_type) {
+    case FB_COLOR_B5G6R5: return pname == GL_GREEN_BITS ? 6 : alpha ? 0 : 5;
+    case FB_COLOR_UNORM16: return alpha && ctx->osmesa.format == OSMESA_RGB ? 0 : 16;
+    case FB_COLOR_FLOAT32: return alpha && ctx->osmesa.format == OSMESA_RGB ? 0 : 32;
+    default: return alpha && ctx->osmesa.format == OSMESA_RGB && ctx->fb.color ? 0 : 8;
+    }
+}
+
 static const struct gl_matrix *stack_top_const(const struct matrix_stack *st)
 {
     return &st->stack[st->depth];
@@ -191,7 +204,7 @@ static bool fetch_state(const struct gl_context *ctx, GLenum pname, struct state
 
     /* Framebuffer */
     case GL_RED_BITS: case GL_GREEN_BITS: case GL_BLUE_BITS: case GL_ALPHA_BITS:
-        put_int(s, 8); return true;
+        put_int(s, color_bits(ctx, pname)); return true;
     case GL_DEPTH_BITS:     put_int(s, fb->color ? fb->depth_bits : ctx->osmesa.depth_bits); return true;
     case GL_STENCIL_BITS:   put_int(s, fb->color ? fb->stencil_bits : ctx->osmesa.stencil_bits); return true;
     case GL_ACCUM_RED_BITS: case GL_ACCUM_GREEN_BITS: case GL_ACCUM_BLUE_BITS: case GL_ACCUM_ALPHA_BITS:
