@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # generate-references.sh [--backend osmesa|egl] [BUILD_DIR] — render every scene with Mesa's llvmpipe into
-# reference_images/<name>.png and describe how in reference_images/MANIFEST.md.
+# reference_images/<name>.png and describe how in reference_images/MANIFEST.md.  With the osmesa backend it
+# also renders the scenes named in scenes/buffer_type_scenes.txt into GL_UNSIGNED_SHORT and GL_FLOAT
+# buffers: reference_images/ushort/<name>.png (16-bit PNG) and reference_images/float/<name>.exr (float
+# OpenEXR, zip-compressed: lossless).
 #   --backend osmesa (default)  bin/scene-runner-osmesa: Mesa's libOSMesa (Mesa <= 25.0)
 #   --backend egl               bin/scene-runner-egl: llvmpipe through EGL (surfaceless platform, a pbuffer),
 #                               for a Mesa without OSMesa; see tests/egl/known_differences.txt for the scenes
@@ -48,6 +51,22 @@ mkdir -p "$refs"
 rm -f "$refs"/*.png
 cp "$tmp"/*.png "$refs"/
 
+if [[ $backend == osmesa ]]; then
+    # The buffer-type axis: 16-bit and float references for the scenes in scenes/buffer_type_scenes.txt.
+    wide_list=$repo/scenes/buffer_type_scenes.txt
+    for type in ushort float; do
+        ext=png
+        [[ $type == float ]] && ext=exr
+        mkdir -p "$refs/$type"
+        rm -f "$refs/$type"/*."$ext"
+        while read -r name only _; do
+            [[ -z $name || $name == \#* ]] && continue
+            [[ -n $only && $only != "$type" ]] && continue
+            "$runner" --type "$type" --scene "$name" --out "$refs/$type/$name.$ext"
+        done < "$wide_list"
+    done
+fi
+
 info=$("$runner" --info)
 field() { sed -n "s/^$1: //p" <<<"$info"; }
 pkgname=libosmesa6
@@ -73,6 +92,10 @@ count=$(ls "$refs"/*.png | wc -l)
     echo "- Machine: \`$(uname -m)\`"
     echo "- Date: $(date -u +%Y-%m-%d)"
     echo "- Scenes: $count"
+    if [[ $backend == osmesa ]]; then
+        echo "- Buffer types: \`ushort/\` (GL_UNSIGNED_SHORT, 16-bit PNG, $(ls "$refs"/ushort/*.png | wc -l) scenes) and \`float/\`"
+        echo "  (GL_FLOAT, float OpenEXR, $(ls "$refs"/float/*.exr | wc -l) scenes): the scenes of \`scenes/buffer_type_scenes.txt\`"
+    fi
     echo
     echo "| scene | size | format | depth bits | tolerance | summary |"
     echo "| --- | --- | --- | --- | --- | --- |"

@@ -2,8 +2,11 @@
 //
 // One source, two executables: scene-runner-osmesa (Mesa's libOSMesa + libGLU, system headers) and
 // scene-runner-mygl (libmygl, mygl's headers).  For each scene: fill a user buffer with 0x00,
-// OSMesaCreateContextExt(format, depth, stencil, accum, NULL), OSMesaMakeCurrent(GL_UNSIGNED_BYTE),
-// draw(), glFinish(), then write the buffer (bottom row first, OSMESA_Y_UP) top row first as RGBA8.
+// OSMesaCreateContextExt(format, depth, stencil, accum, NULL), OSMesaMakeCurrent(type), draw(), glFinish(),
+// then write the buffer (bottom row first, OSMESA_Y_UP) top row first.  The buffer type is an axis:
+// --type ubyte (GL_UNSIGNED_BYTE, the default: an RGBA8 PNG), ushort (GL_UNSIGNED_SHORT: a 16-bit RGBA PNG)
+// or float (GL_FLOAT: a 32-bit float RGBA OpenEXR).  OSMesa lays out 16-bit and float buffers as R, G, B, A
+// whatever the format (RGBA, BGRA, ARGB), and RGB as R, G, B (alpha saved as 1).
 #include "scene_registry.h"
 
 #include <OpenImageIO/imageio.h>
@@ -75,17 +78,40 @@ const scene *find_scene(const std::string &name)
     return nullptr;
 }
 
-// Renders one scene into rgba (top row first, 4 bytes per pixel).  Returns an error text or "".
+// The buffer type axis.
+struct BufferType {
+    const char *name;
+    GLenum gl;
+    int channel_bytes;
+    OIIO::TypeDesc desc;
+};
+
+const BufferType kTypes[] = {
+    {"ubyte", GL_UNSIGNED_BYTE, 1, OIIO::TypeDesc::UINT8},
+    {"ushort", GL_UNSIGNED_SHORT, 2, OIIO::TypeDesc::UINT16},
+    {"float", GL_FLOAT, 4, OIIO::TypeDesc::FLOAT},
+};
+
+const BufferType *g_type = &kTypes[0];
+
+// Renders one scene into rgba (top row first, 4 channels of g_type's size).  Returns an error text or "".
 std::string render(const scene &s, std::vector<unsigned char> &rgba)
 {
     const PixelLayout &l = *layout_of(s);
     const size_t w = size_t(s.width), h = size_t(s.height);
-    std::vector<unsigned char> buf(w * h * size_t(l.bytes), 0x00);
+    const size_t cb = size_t(g_type->channel_bytes);
+    // Bytes per pixel in the user buffer and where R, G, B, A are (in channels).
+    const bool byte_layout = g_type->gl == GL_UNSIGNED_BYTE;
+    const int channels = l.format == OSMESA_RGB ? 3 : 4;
+    const size_t bpp = byte_layout ? size_t(l.bytes) : size_t(channels) * cb;
+    const int pos[4] = {byte_layout ? l.r : 0, byte_layout ? l.g : 1, byte_layout ? l.b : 2,
+                        byte_layout ? l.a : (channels == 4 ? 3 : -1)};
+    std::vector<unsigned char> buf(w * h * bpp, 0x00);
 
     OSMesaContext ctx = OSMesaCreateContextExt(l.format, s.depth_bits, s.stencil_bits, s.accum_bits, NULL);
     if (!ctx)
         return "OSMesaCreateContextExt failed";
-    if (!OSMesaMakeCurrent(ctx, buf.data(), GL_UNSIGNED_BYTE, s.width, s.height)) {
+    if (!OSMesaMakeCurrent(ctx, buf.data(), g_type->gl, s.width, s.height)) {
         OSMesaDestroyContext(ctx);
         return "OSMesaMakeCurrent failed";
     }
@@ -97,28 +123,35 @@ std::string render(const scene &s, std::vector<unsigned char> &rgba)
     OSMesaMakeCurrent(NULL, NULL, GL_UNSIGNED_BYTE, 0, 0);
     OSMesaDestroyContext(ctx);
 
-    rgba.assign(w * h * 4, 0);
+    // The value of alpha where the buffer has none: 255, 65535 or 1.0f.
+    unsigned char opaque[4];
+    const uint16_t one16 = 65535;
+    const float one_f = 1.0f;
+    if (cb == 1) opaque[0] = 255;
+    else if (cb == 2) std::memcpy(opaque, &one16, 2);
+    else std::memcpy(opaque, &one_f, 4);
+
+    rgba.assign(w * h * 4 * cb, 0);
     for (size_t y = 0; y < h; ++y) {
-        const unsigned char *src = &buf[(h - 1 - y) * w * size_t(l.bytes)];  // buffer row 0 = bottom
-        unsigned char *dst = &rgba[y * w * 4];
-        for (size_t x = 0; x < w; ++x, src += l.bytes, dst += 4) {
-            dst[0] = src[l.r];
-            dst[1] = src[l.g];
-            dst[2] = src[l.b];
-            dst[3] = l.a < 0 ? 255 : src[l.a];
-        }
+        const unsigned char *src = &buf[(h - 1 - y) * w * bpp];  // buffer row 0 = bottom
+        unsigned char *dst = &rgba[y * w * 4 * cb];
+        for (size_t x = 0; x < w; ++x, src += bpp, dst += 4 * cb)
+            for (int c = 0; c < 4; ++c)
+                std::memcpy(dst + size_t(c) * cb, pos[c] < 0 ? opaque : src + size_t(pos[c]) * cb, cb);
     }
     return "";
 }
 
-std::string write_png(const std::string &path, int w, int h, const std::vector<unsigned char> &rgba)
+std::string write_image(const std::string &path, int w, int h, const std::vector<unsigned char> &rgba)
 {
     auto out = OIIO::ImageOutput::create(path);
     if (!out)
         return "cannot create an image writer for " + path + ": " + OIIO::geterror();
-    OIIO::ImageSpec spec(w, h, 4, OIIO::TypeDesc::UINT8);
-    spec.attribute("oiio:UnassociatedAlpha", 1);  // store the bytes as they are, never un-premultiply
-    if (!out->open(path, spec) || !out->write_image(OIIO::TypeDesc::UINT8, rgba.data()) || !out->close())
+    OIIO::ImageSpec spec(w, h, 4, g_type->desc);
+    spec.attribute("oiio:UnassociatedAlpha", 1);  // store the values as they are, never un-premultiply
+    if (g_type->gl == GL_FLOAT)
+        spec.attribute("compression", "zip");     // lossless
+    if (!out->open(path, spec) || !out->write_image(g_type->desc, rgba.data()) || !out->close())
         return "cannot write " + path + ": " + out->geterror();
     return "";
 }
@@ -128,7 +161,7 @@ bool render_to_file(const scene &s, const std::string &path)
     std::vector<unsigned char> rgba;
     std::string err = render(s, rgba);
     if (err.empty())
-        err = write_png(path, s.width, s.height, rgba);
+        err = write_image(path, s.width, s.height, rgba);
     if (!err.empty())
         std::fprintf(stderr, "scene-runner: scene %s: %s\n", s.name, err.c_str());
     return err.empty();
@@ -169,7 +202,9 @@ void usage(FILE *f)
                  "usage: scene-runner --list                       list scenes (tab-separated)\n"
                  "       scene-runner --info                       print GL_VERSION, GL_RENDERER, GL_VENDOR\n"
                  "       scene-runner --scene NAME --out FILE.png  render one scene\n"
-                 "       scene-runner --all --outdir DIR           render every scene to DIR/NAME.png\n");
+                 "       scene-runner --all --outdir DIR           render every scene to DIR/NAME.png\n"
+                 "       [--type ubyte|ushort|float]               the buffer type (default ubyte); ushort\n"
+                 "                                                 writes 16-bit PNGs, float OpenEXR (.exr)\n");
 }
 
 }  // namespace
@@ -193,6 +228,18 @@ int main(int argc, char **argv)
         else if (a == "--scene") { mode = "--scene"; value(scene_name); }
         else if (a == "--out") value(out);
         else if (a == "--outdir") value(outdir);
+        else if (a == "--type") {
+            std::string t;
+            value(t);
+            g_type = nullptr;
+            for (const BufferType &bt : kTypes)
+                if (t == bt.name)
+                    g_type = &bt;
+            if (!g_type) {
+                std::fprintf(stderr, "scene-runner: unknown --type %s (ubyte, ushort or float)\n", t.c_str());
+                return 2;
+            }
+        }
         else if (a == "--help" || a == "-h") { usage(stdout); return 0; }
         else {
             std::fprintf(stderr, "scene-runner: unknown argument %s\n", a.c_str());
@@ -225,7 +272,7 @@ int main(int argc, char **argv)
             const scene &s = *all_scenes[i];
             std::printf("[%d/%d] %s %dx%d\n", i + 1, all_scenes_count, s.name, s.width, s.height);
             std::fflush(stdout);
-            failed += !render_to_file(s, outdir + "/" + s.name + ".png");
+            failed += !render_to_file(s, outdir + "/" + s.name + (g_type->gl == GL_FLOAT ? ".exr" : ".png"));
         }
         return failed ? 1 : 0;
     }

@@ -47,7 +47,8 @@ static float rndf(void)
 /* Mode 0: a clear and one smooth triangle.  Modes 1..9: 40 random smooth triangles over a clear, with
  * 1 alpha blending, 2 additive blending, 3 GL_XOR logic op, 4 perspective + alpha blending, 5 a clear
  * colour outside [0, 1], 6 DST_COLOR/SRC_COLOR, 7 SRC_ALPHA_SATURATE with GL_FUNC_SUBTRACT, 8 a
- * constant colour outside [0, 1], 9 colour mask (1, 0, 1, 0) and OSMesaColorClamp(GL_TRUE). */
+ * constant colour outside [0, 1], 9 colour mask (1, 0, 1, 0) and OSMesaColorClamp(GL_TRUE), 10 equal
+ * factors (SRC_ALPHA, SRC_ALPHA) with GL_FUNC_REVERSE_SUBTRACT, 11 the alpha test (GL_GREATER 0.5). */
 static void draw_scene(int mode)
 {
     glClearColor(0.25f, 0.5f, 0.75f, 1.0f);
@@ -83,6 +84,15 @@ static void draw_scene(int mode)
         glBlendColor(0.3f, 0.7f, 1.5f, -0.2f);
         glBlendFunc(GL_CONSTANT_COLOR, GL_ONE_MINUS_CONSTANT_ALPHA);
     }
+    if (mode == 10) {
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_SRC_ALPHA, GL_SRC_ALPHA);
+        glBlendEquation(GL_FUNC_REVERSE_SUBTRACT);
+    }
+    if (mode == 11) {
+        glEnable(GL_ALPHA_TEST);
+        glAlphaFunc(GL_GREATER, 0.5f);
+    }
     if (mode == 9) {
         glColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_FALSE);
         OSMesaColorClamp(GL_TRUE);
@@ -100,6 +110,7 @@ static void draw_scene(int mode)
     glFinish();
     glDisable(GL_BLEND);
     glDisable(GL_COLOR_LOGIC_OP);
+    glDisable(GL_ALPHA_TEST);
     glBlendEquation(GL_FUNC_ADD);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     OSMesaColorClamp(GL_FALSE);
@@ -162,7 +173,7 @@ int main(void)
                  * their contents are not compared here. */
                 const bool broken_rgb = formats[f].e == OSMESA_RGB &&
                                         (types[t].e == GL_UNSIGNED_BYTE || types[t].e == GL_UNSIGNED_SHORT);
-                for (int mode = 0; mode < 10 && !broken_rgb; mode++) {
+                for (int mode = 0; mode < 12 && !broken_rgb; mode++) {
                     memset(buf, 0x55, sizeof buf);
                     draw_scene(mode);
                     static float fl[W * H * 4];

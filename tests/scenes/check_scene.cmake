@@ -1,7 +1,10 @@
 # check_scene.cmake — one scene_<name> test: render the scene with scene-runner-mygl and compare it with
 # reference_images/<name>.png.  Passes with 0 differing pixels, or at most the scene's max_diff_pixels
 # when it carries a written tolerance_reason.
-# Usage: cmake -DRUNNER=... -DCOMPARE=... -DSCENE=... -DREFERENCE=... -DOUTDIR=... -P check_scene.cmake
+# Usage: cmake -DRUNNER=... -DCOMPARE=... -DSCENE=... -DREFERENCE=... -DOUTDIR=... [-DTYPE=ushort|float]
+#        -P check_scene.cmake
+# With TYPE the scene is rendered into that buffer type and compared exactly (16-bit PNG or float EXR
+# references, mygl-compare reports ulps); the scene's byte tolerance does not carry over: 0 px.
 foreach(_v RUNNER COMPARE SCENE REFERENCE OUTDIR)
   if(NOT DEFINED ${_v})
     message(FATAL_ERROR "check_scene.cmake needs -D${_v}=...")
@@ -27,7 +30,15 @@ endif()
 
 file(MAKE_DIRECTORY ${OUTDIR})
 set(_image ${OUTDIR}/${SCENE}.png)
-execute_process(COMMAND ${RUNNER} --scene ${SCENE} --out ${_image} RESULT_VARIABLE _rc)
+set(_type_args "")
+if(DEFINED TYPE)
+  set(_type_args --type ${TYPE})
+  set(_tolerance 0)
+  if(TYPE STREQUAL "float")
+    set(_image ${OUTDIR}/${SCENE}.exr)
+  endif()
+endif()
+execute_process(COMMAND ${RUNNER} ${_type_args} --scene ${SCENE} --out ${_image} RESULT_VARIABLE _rc)
 if(NOT _rc EQUAL 0)
   message(FATAL_ERROR "scene-runner-mygl failed on ${SCENE}: ${_rc}")
 endif()

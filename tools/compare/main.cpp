@@ -3,6 +3,7 @@
 #include "image_diff.h"
 #include "report.h"
 #include "scene_table.h"
+#include "wide_diff.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -21,7 +22,9 @@ static const char kUsage[] =
     "--fail N (a count, default 0) and than --failpercent P (a share of all pixels, default 0); it\n"
     "warns (result WARN, still exit 0) when, within the failure limit, more differ than --warn N and\n"
     "--warnpercent P allow.  Exit 0 on PASS or WARN, 1 on FAIL or when the sizes differ, 2 on bad\n"
-    "arguments or unreadable files.\n"
+    "arguments or unreadable files.  16-bit and float images (the ushort and float buffer types) are\n"
+    "compared exactly, in their own type: the differing pixels, the largest difference in ulps (16-bit:\n"
+    "steps of 1/65535; float: representable floats apart) and the largest absolute difference.\n"
     "\n"
     "Report mode compares DIR/NAME.png of mygl against the reference for every scene (those in the\n"
     "scenes list, which is `scene-runner --list` output carrying each scene's tolerance, or else every\n"
@@ -46,23 +49,62 @@ static long long limit(long long count, double percent, long long pixels)
     return count > by_share ? count : by_share;
 }
 
-static int pair_mode(const std::string &a_path, const std::string &b_path, const std::string &diff_path,
-                     const std::string &heatmap_path, const Thresholds &th)
+// Loads both images and compares them: returns -1 when that worked, else the exit code (2: unreadable,
+// 1: not comparable, e.g. the sizes), having said why.
+template <class Image, class Stats>
+static int load_and_diff(const std::string &a_path, const std::string &b_path, Image &a, Image &b, Stats &s,
+                         std::string (*load)(const std::string &, Image &),
+                         std::string (*diff)(const Image &, const Image &, Stats &))
 {
-    Rgba8Image a, b;
-    std::string err = load_rgba8(a_path, a);
+    std::string err = load(a_path, a);
     if (err.empty())
-        err = load_rgba8(b_path, b);
+        err = load(b_path, b);
     if (!err.empty()) {
         std::fprintf(stderr, "mygl-compare: %s\n", err.c_str());
         return 2;
     }
-    DiffStats s;
-    err = diff_images(a, b, s);
+    err = diff(a, b, s);
     if (!err.empty()) {
         std::printf("%s vs %s: %s\nresult: FAIL\n", a_path.c_str(), b_path.c_str(), err.c_str());
         return 1;
     }
+    return -1;
+}
+
+// 16-bit and float images: exact, with the distance in ulps and as a value.
+static int wide_pair_mode(const std::string &a_path, const std::string &b_path, const Thresholds &th)
+{
+    WideImage a, b;
+    WideStats s;
+    const int rc = load_and_diff(a_path, b_path, a, b, s, load_wide, diff_wide);
+    if (rc >= 0)
+        return rc;
+    std::printf("%s vs %s (%s, compared exactly)\n", a_path.c_str(), b_path.c_str(),
+                a.is_float ? "float" : "16-bit");
+    std::printf("size:                %dx%d (%lld px)\n", a.width, a.height, s.pixels);
+    std::printf("differing pixels:    %lld (%.4f%%)\n", s.differing,
+                s.pixels ? 100.0 * double(s.differing) / double(s.pixels) : 0.0);
+    if (s.differing)
+        std::printf("max difference:      %llu ulps at (%d, %d) from the top left; max abs difference %.9g\n",
+                    (unsigned long long)s.max_ulps, s.max_x, s.max_y, s.max_abs);
+    else
+        std::printf("max difference:      0 ulps, max abs difference 0\n");
+    const long long allowed = limit(th.fail, th.fail_percent, s.pixels);
+    const bool ok = s.differing <= allowed;
+    std::printf("result:              %s (%lld %s %lld allowed)\n", ok ? "PASS" : "FAIL", s.differing,
+                ok ? "<=" : ">", allowed);
+    return ok ? 0 : 1;
+}
+
+static int pair_mode(const std::string &a_path, const std::string &b_path, const std::string &diff_path,
+                     const std::string &heatmap_path, const Thresholds &th)
+{
+    Rgba8Image a, b;
+    DiffStats s;
+    const int rc = load_and_diff(a_path, b_path, a, b, s, load_rgba8, diff_images);
+    if (rc >= 0)
+        return rc;
+    std::string err;
     if (!diff_path.empty()) {
         err = write_diff_image(diff_path, b, a);
         if (!err.empty()) {
@@ -177,5 +219,7 @@ int main(int argc, char **argv)
     }
     if (nfiles != 2)
         return bad_args("needs two images, or --report");
+    if (image_is_wide(files[0]) || image_is_wide(files[1]))
+        return wide_pair_mode(files[0], files[1], th);
     return pair_mode(files[0], files[1], diff, heatmap, th);
 }

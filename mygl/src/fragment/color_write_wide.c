@@ -54,6 +54,16 @@ static float blend_channel_f(GLenum eq, GLenum fs, GLenum fd, int ch, const floa
     case GL_MAX: return s[ch] > d[ch] ? s[ch] : d[ch];
     default: break;
     }
+    if (fs == fd) {
+        /* llvmpipe factors equal factors out: (s + d) * f, not s * f + d * f (measured:
+         * frag_blend_factors in a float buffer, every cell of the diagonal, 1-2 ulps otherwise) */
+        const float f = blend_factor(fs, ch, s, d, k, 1.0f);
+        switch (eq) {
+        case GL_FUNC_SUBTRACT:         return (s[ch] - d[ch]) * f;
+        case GL_FUNC_REVERSE_SUBTRACT: return (d[ch] - s[ch]) * f;
+        default:                       return (s[ch] + d[ch]) * f;
+        }
+    }
     const float st = s[ch] * blend_factor(fs, ch, s, d, k, 1.0f);
     const float dt = d[ch] * blend_factor(fd, ch, s, d, k, 1.0f);
     switch (eq) {

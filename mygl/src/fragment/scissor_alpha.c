@@ -10,6 +10,7 @@
  */
 #include "fragment/fragment.h"
 #include "context/context.h"
+#include "framebuffer/color_formats.h"
 
 void fragment_scissor_rect(const struct gl_context *ctx, int rect[4])
 {
@@ -84,10 +85,49 @@ static inline bool compare8(GLenum func, int a, int b)
     }
 }
 
+/* The alpha test compares in the colour buffer's precision (measured: frag_alpha_foliage, near k/255
+ * references): 16-bit buffers compare RNE(a * 65535); float buffers, and 565 (no alpha channel;
+ * buffer_types_vs_osmesa mode 11), the floats themselves. */
+static void alpha_test_wide(struct gl_context *ctx, struct span *sp)
+{
+    const GLenum func = ctx->ops.alpha_func;
+    const float *a = sp->attr[VARY_COLOR0 + 3];
+    if (ctx->fb.color_type == FB_COLOR_UNORM16) {
+        const int ref16 = unorm16_from_fragment(ctx->ops.alpha_ref);
+        for (int i = 0; i < sp->count; i++)
+            if (sp->live[i] && !compare8(func, unorm16_from_fragment(a[i]), ref16))
+                sp->live[i] = 0;
+        return;
+    }
+    const float ref = ctx->ops.alpha_ref;
+    for (int i = 0; i < sp->count; i++) {
+        if (!sp->live[i])
+            continue;
+        const float v = a[i];
+        bool pass;
+        switch (func) {
+        case GL_NEVER:    pass = false; break;
+        case GL_LESS:     pass = v < ref; break;
+        case GL_EQUAL:    pass = v == ref; break;
+        case GL_LEQUAL:   pass = v <= ref; break;
+        case GL_GREATER:  pass = v > ref; break;
+        case GL_NOTEQUAL: pass = v != ref; break;
+        case GL_GEQUAL:   pass = v >= ref; break;
+        default:          pass = true; break;
+        }
+        if (!pass)
+            sp->live[i] = 0;
+    }
+}
+
 void fragment_alpha_test(struct gl_context *ctx, struct span *sp)
 {
     if (!ctx->ops.alpha_test)
         return;
+    if (ctx->fb.color_type != FB_COLOR_UNORM8) {
+        alpha_test_wide(ctx, sp);
+        return;
+    }
     const GLenum func = ctx->ops.alpha_func;
     const int ref8 = float_to_unorm8(ctx->ops.alpha_ref);
     const float *a = sp->attr[VARY_COLOR0 + 3];

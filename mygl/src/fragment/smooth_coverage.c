@@ -3,7 +3,9 @@
  * points and lines (nir_lower_aapoint_impl, nir_lower_aaline; llvmpipe-fragment-facts §8).  It runs
  * at the end of the shader (after fog), before the alpha test, and changes alpha only.
  *   point: d = s s + t t; discard if 1 < d; cov = (1 / (1 - k)) (1 - d);
- *          alpha = min(1, alpha (k >= d ? cov : 1))   (the select is inverted in Mesa 22.3)
+ *          alpha = min(1, alpha (k >= d ? cov : 1))   (the select is inverted in Mesa 22.3); the
+ *          min(1, ..) is the fragment colour clamp: a float buffer keeps alpha above 1 unless
+ *          OSMesaColorClamp(GL_TRUE) (measured: smooth_points_lines in a GL_FLOAT buffer)
  *   line:  alpha = sat(alpha sat(Y - |X|) sat(W - |Z|))
  */
 #include "context/context.h"
@@ -24,6 +26,7 @@ void fragment_smooth_coverage(struct gl_context *ctx, struct span *sp)
     float *alpha = sp->attr[VARY_COLOR0 + 3];
     const float *X = sp->attr[VARY_AA + 0], *Y = sp->attr[VARY_AA + 1];
     const float *Z = sp->attr[VARY_AA + 2], *W = sp->attr[VARY_AA + 3];
+    const bool clamp = ctx->fb.color_type != FB_COLOR_FLOAT32 || ctx->fragment.clamp_fragment_color == GL_TRUE;
     for (int i = 0; i < sp->count; i++) {
         if (!sp->live[i])
             continue;
@@ -37,7 +40,7 @@ void fragment_smooth_coverage(struct gl_context *ctx, struct span *sp)
             const float cov = (1.0f / (one - k)) * (one - d);
             const float sel = k >= d ? cov : one;
             const float a = alpha[i] * sel;
-            alpha[i] = a < 1.0f ? a : 1.0f;
+            alpha[i] = a < 1.0f || !clamp ? a : 1.0f;
         } else {
             const float cov = sat(Y[i] - fabsf(X[i])) * sat(W[i] - fabsf(Z[i]));
             alpha[i] = sat(alpha[i] * cov);

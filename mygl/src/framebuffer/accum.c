@@ -8,11 +8,15 @@
  *   MULT    acc = (short)(acc * v)
  *   ADD     acc = (short)(acc + (short)(v * 32767.0f))            (wraps)
  *   RETURN  f = acc * (v / 32767.0f), packed to unorm8 (clamp, RNE); the colour mask applies.
+ * 16-bit and float buffers (measured, frag_accum_motion_blur in each type): the colour is read as the
+ * buffer's float (s * (1/65535), or the float), and RETURN packs f as a clear packs (16 bits: clamp,
+ * (int)(f * 65535 + 0.5); float: f itself).
  */
 #include "framebuffer/accum.h"
 #include "context/context.h"
 #include "pixel/pixel_path.h"
 #include "fragment/fragment.h"
+#include "framebuffer/color_wide.h"
 
 static float clampf(float v, float lo, float hi)
 {
@@ -55,6 +59,42 @@ static inline float unorm8_to_float(unsigned char c)
     return (float)c * (1.0f / 255.0f);
 }
 
+/* One accumulation step on a float colour: the rules above with the colour as a float. */
+static inline void accum_channel(GLenum op, GLfloat value, float colour, int16_t *a)
+{
+    switch (op) {
+    case GL_LOAD:  *a = to_short(value * (colour * 32767.0f)); break;
+    case GL_ACCUM: *a = (int16_t)(*a + to_short(value * (colour * 32767.0f))); break;
+    case GL_MULT:  *a = to_short((float)*a * value); break;
+    case GL_ADD:   *a = (int16_t)(*a + to_short(value * 32767.0f)); break;
+    default: break;
+    }
+}
+
+static void accum_wide(struct framebuffer *fb, GLenum op, GLfloat value, const GLboolean *cm, const int r[4])
+{
+    const unsigned char mask[4] = { cm[0] != 0, cm[1] != 0, cm[2] != 0, cm[3] != 0 };
+    for (int y = r[1]; y < r[3]; y++) {
+        for (int x = r[0]; x < r[2]; x++) {
+            const size_t index = (size_t)y * (size_t)fb->width + (size_t)x;
+            int16_t *a = fb->accum + index * 4;
+            if (op == GL_RETURN) {
+                float f[4];
+                uint32_t raw[4];
+                for (int k = 0; k < 4; k++)
+                    f[k] = (float)a[k] * (value / 32767.0f);
+                color_wide_clear_raw(fb, f, raw);
+                color_wide_store_raw(fb, index, raw, mask);
+                continue;
+            }
+            float c[4];
+            color_wide_load(fb, index, c);
+            for (int k = 0; k < 4; k++)
+                accum_channel(op, value, c[k], &a[k]);
+        }
+    }
+}
+
 GLAPI void GLAPIENTRY glAccum(GLenum op, GLfloat value)
 {
     GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
@@ -75,6 +115,12 @@ GLAPI void GLAPIENTRY glAccum(GLenum op, GLfloat value)
     int r[4];
     fragment_scissor_rect(ctx, r);
     const GLboolean *cm = ctx->ops.color_mask;
+    if (fb->color_type != FB_COLOR_UNORM8) {
+        accum_wide(fb, op, value, cm, r);
+        if (op == GL_RETURN)
+            ctx->fb_needs_flush = true;
+        return;
+    }
     for (int y = r[1]; y < r[3]; y++) {
         int16_t *acc = fb->accum + ((size_t)y * (size_t)fb->width) * 4;
         unsigned char *col = fb->color + ((size_t)y * (size_t)fb->width) * 4;
@@ -82,25 +128,11 @@ GLAPI void GLAPIENTRY glAccum(GLenum op, GLfloat value)
             int16_t *a = acc + x * 4;
             unsigned char *c = col + x * 4;
             for (int k = 0; k < 4; k++) {
-                switch (op) {
-                case GL_LOAD:
-                    a[k] = to_short(value * (unorm8_to_float(c[k]) * 32767.0f));
-                    break;
-                case GL_ACCUM:
-                    a[k] = (int16_t)(a[k] + to_short(value * (unorm8_to_float(c[k]) * 32767.0f)));
-                    break;
-                case GL_MULT:
-                    a[k] = to_short((float)a[k] * value);
-                    break;
-                case GL_ADD:
-                    a[k] = (int16_t)(a[k] + to_short(value * 32767.0f));
-                    break;
-                default: /* GL_RETURN */
-                    if (cm[k]) {
-                        const float f = (float)a[k] * (value / 32767.0f);
-                        c[k] = float_to_unorm8(f > 0.0f ? f : 0.0f);
-                    }
-                    break;
+                if (op != GL_RETURN) {
+                    accum_channel(op, value, unorm8_to_float(c[k]), &a[k]);
+                } else if (cm[k]) {
+                    const float f = (float)a[k] * (value / 32767.0f);
+                    c[k] = float_to_unorm8(f > 0.0f ? f : 0.0f);
                 }
             }
         }
