@@ -30,3 +30,14 @@ compare_test(report_tolerance 0 "b +PASS .*known 1-px rounding.*2 of 2 scenes" -
              --mygl ${_fx}/report-mygl --reference ${_fx}/report-ref --scenes-list ${_fx}/list-tolerance.tsv)
 compare_test(report_tolerance_needs_reason 1 "b +ERROR .*without a written reason" --report ${_fx}/report-nr
              --mygl ${_fx}/report-mygl --reference ${_fx}/report-ref --scenes-list ${_fx}/list-noreason.tsv)
+# 16-bit and float images: compared exactly, sizes in ulps and as values.
+compare_test(float_identical 0 "compared exactly.*differing pixels: +0 .*0 ulps" ${_fx}/float_base.exr
+             ${_fx}/float_same.exr)
+compare_test(float_one_ulp 1 "differing pixels: +1 .*max difference: +1 ulps at \\(2, 3\\).*max abs difference 5.96046448e-08"
+             ${_fx}/float_base.exr ${_fx}/float_ulp.exr)
+compare_test(float_far 1 "differing pixels: +2 .*at \\(5, 4\\).*max abs difference 0.5" ${_fx}/float_base.exr
+             ${_fx}/float_far.exr)
+compare_test(float_far_allowed 0 "PASS" ${_fx}/float_base.exr ${_fx}/float_far.exr --fail 2)
+compare_test(ushort_steps 1 "16-bit.*differing pixels: +2 .*max difference: +300 ulps at \\(7, 2\\)" ${_fx}/ushort_base.png
+             ${_fx}/ushort_steps.png)
+compare_test(float_vs_ushort 1 "channel types differ" ${_fx}/float_base.exr ${_fx}/ushort_base.png)

@@ -19,6 +19,37 @@ static bool write(const std::string &path, int w, int h, const std::vector<uint8
     return ok;
 }
 
+// 16-bit and float pairs for the exact (ulp) comparison.
+template <class T>
+static bool write_wide(const std::string &path, int w, int h, OIIO::TypeDesc type, const std::vector<T> &px)
+{
+    auto out = OIIO::ImageOutput::create(path);
+    OIIO::ImageSpec spec(w, h, 4, type);
+    spec.attribute("oiio:UnassociatedAlpha", 1);
+    bool ok = out && out->open(path, spec) && out->write_image(type, px.data()) && out->close();
+    if (!ok)
+        std::fprintf(stderr, "mygl-compare-fixtures: cannot write %s\n", path.c_str());
+    return ok;
+}
+
+static bool write_wide_fixtures(const std::string &dir, int w, int h)
+{
+    std::vector<float> f(size_t(w) * h * 4, 1.0f);
+    std::vector<float> f_ulp = f, f_far = f;
+    f_ulp[(size_t(3) * w + 2) * 4 + 1] = 0.99999994f;   // 1 ulp below 1 at (2, 3), green
+    f_far[(size_t(4) * w + 5) * 4 + 0] = 0.5f;          // (5, 4): 0.5 away
+    f_far[(size_t(4) * w + 6) * 4 + 2] = 1.0000001f;    // (6, 4): 1 ulp above
+    std::vector<uint16_t> u(size_t(w) * h * 4, 40000), u_steps = u;
+    u_steps[(size_t(1) * w + 1) * 4 + 0] = 40001;        // 1 step
+    u_steps[(size_t(2) * w + 7) * 4 + 3] = 39700;        // 300 steps at (7, 2)
+    return write_wide(dir + "/float_base.exr", w, h, OIIO::TypeDesc::FLOAT, f) &&
+           write_wide(dir + "/float_same.exr", w, h, OIIO::TypeDesc::FLOAT, f) &&
+           write_wide(dir + "/float_ulp.exr", w, h, OIIO::TypeDesc::FLOAT, f_ulp) &&
+           write_wide(dir + "/float_far.exr", w, h, OIIO::TypeDesc::FLOAT, f_far) &&
+           write_wide(dir + "/ushort_base.png", w, h, OIIO::TypeDesc::UINT16, u) &&
+           write_wide(dir + "/ushort_steps.png", w, h, OIIO::TypeDesc::UINT16, u_steps);
+}
+
 int main(int argc, char **argv)
 {
     if (argc != 2) {
@@ -48,6 +79,7 @@ int main(int argc, char **argv)
     bool ok = write(dir + "/base.png", w, h, base) && write(dir + "/same.png", w, h, base) &&
               write(dir + "/one_delta1.png", w, h, one) && write(dir + "/alpha0.png", w, h, alpha0) &&
               write(dir + "/two.png", w, h, two) && write(dir + "/small.png", w - 1, h, small);
+    ok = ok && write_wide_fixtures(dir, w, h);
     // Report mode: a.png equal, b.png one pixel off; scenes lists with and without a reason.
     std::filesystem::create_directories(dir + "/report-ref");
     std::filesystem::create_directories(dir + "/report-mygl");
