@@ -149,8 +149,10 @@ std::string write_image(const std::string &path, int w, int h, const std::vector
         return "cannot create an image writer for " + path + ": " + OIIO::geterror();
     OIIO::ImageSpec spec(w, h, 4, g_type->desc);
     spec.attribute("oiio:UnassociatedAlpha", 1);  // store the values as they are, never un-premultiply
-    if (g_type->gl == GL_FLOAT)
+    if (g_type->gl == GL_FLOAT) {
         spec.attribute("compression", "zip");     // lossless
+        spec.attribute("DateTime", "");           // no time stamp: regenerating gives the same file
+    }
     if (!out->open(path, spec) || !out->write_image(g_type->desc, rgba.data()) || !out->close())
         return "cannot write " + path + ": " + out->geterror();
     return "";

@@ -63,7 +63,11 @@ void raster_point(struct gl_context *ctx, const struct vertex *v, float size)
             for (unsigned mask = ctx->draw.vary_mask & ~(VARYMASK_BCOLOR0 | VARYMASK_BCOLOR1); mask; mask &= mask - 1) {
                 const int group = __builtin_ctz(mask);
                 const int nc = group == 4 ? 1 : 4;
-                const bool constant = (group == 0 || group == 1) && ctx->polygon.shade_model == GL_FLAT;
+                /* flat colours, and varyings that are a uniform of the draw (draw.h), as lines and
+                 * triangles do: llvmpipe folds them, so no 1/w round trip (measured: evaluated white
+                 * points with VERTEX_4 w in a float buffer read 0.99999994 in 23 of 211 px before) */
+                const bool constant = ((group == 0 || group == 1) && ctx->polygon.shade_model == GL_FLAT) ||
+                                      (ctx->draw.uniform_vary_mask & (1u << group));
                 for (int c = 0; c < nc; c++) {
                     const int slot = group * 4 + c;
                     const float value = constant ? v->vary[slot] : (v->vary[slot] * v->win[3]) * rw;
