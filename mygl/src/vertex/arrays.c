@@ -449,6 +449,19 @@ GLAPI void GLAPIENTRY glMultiDrawArrays(GLenum mode, const GLint *first, const G
     if (!first || !count)
         return;
     for (GLsizei i = 0; i < primcount; i++)
+        if (count[i] < 0) {
+            gl_error(ctx, GL_INVALID_VALUE);
+            return;
+        }
+    if (!valid_mode(mode)) {
+        gl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    /* One multi-draw in llvmpipe, which draws nothing of it when the first count is 0 (measured:
+     * counts {0, 4} draw nothing, {4, 0} the four vertices). */
+    if (primcount > 0 && count[0] == 0)
+        return;
+    for (GLsizei i = 0; i < primcount; i++)
         glDrawArrays(mode, first[i], count[i]);
 }
 

@@ -138,6 +138,15 @@ void draw_prims(struct gl_context *ctx, struct vertex *verts, int count,
     const struct tri_sink sink = { ctx };
     ctx->draw.smooth_kind = SMOOTH_NONE;
     for (int p = 0; p < prim_count; p++) {
+        /* Mesa's state tracker draws each run of primitives of one mode as one multi-draw, and
+         * llvmpipe returns from a multi-draw whose first draw has no vertices without drawing any
+         * of it (measured: glBegin/glEnd with no vertex, then a polygon of the same mode, in one
+         * batch: the polygon is not drawn; glMultiDrawArrays with counts {0, 4} draws nothing). */
+        if (prims[p].count == 0 && (p == 0 || prims[p - 1].mode != prims[p].mode)) {
+            while (p + 1 < prim_count && prims[p + 1].mode == prims[p].mode)
+                p++;
+            continue;
+        }
         /* Points, lines, feedback/selection, and triangles when llvmpipe runs its draw pipeline
          * (vertex/draw_pipe.c). */
         if (draw_pipe_takes(ctx, prims[p].mode))

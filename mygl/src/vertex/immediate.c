@@ -42,6 +42,9 @@ GLAPI void GLAPIENTRY glBegin(GLenum mode)
     }
     if (im->prim_count == IMMEDIATE_MAX_PRIMS)
         immediate_flush(ctx);
+    if (im->pos_size > 0)
+        im->per_vertex_attribs |= im->format_pending;
+    im->format_pending = 0;
     im->inside = true;
     im->mode = mode;
     im->prims[im->prim_count].mode = mode;
@@ -75,8 +78,17 @@ GLAPI void GLAPIENTRY glEnd(void)
     im->inside = false;
     struct immediate_prim *p = &im->prims[im->prim_count];
     p->count = im->count - p->start;
-    if (p->count == 0)
+    /* An empty block stays in Mesa's primitive list while vertices are pending (it only disappears
+     * when the buffer wraps with none pending), and the draw it is part of skips it, or more: see
+     * draw_prims. */
+    if (p->count == 0 && ((im->count == 0 && im->stray == 0) || im->from_list))
         return;
+    /* Mesa's vbo_try_prim_conversion (measured: a 3-vertex strip or fan after an empty block of
+     * its mode is drawn, a 4-vertex one is not; a 2-vertex line strip likewise, a line loop never). */
+    if ((p->mode == GL_TRIANGLE_STRIP || p->mode == GL_TRIANGLE_FAN) && p->count == 3)
+        p->mode = GL_TRIANGLES;
+    else if (p->mode == GL_LINE_STRIP && p->count == 2)
+        p->mode = GL_LINES;
     if (im->prim_count > 0 && can_merge(&im->prims[im->prim_count - 1], p))
         im->prims[im->prim_count - 1].count += p->count;
     else
@@ -90,6 +102,9 @@ void immediate_flush(struct gl_context *ctx)
         if (!im->inside) {
             im->count = 0;
             im->per_vertex_attribs = 0;
+            im->pos_size = 0;
+            im->stray = 0;
+            im->format_pending = 0;
             lighting_batch_done(ctx);
         }
         return;
@@ -99,6 +114,9 @@ void immediate_flush(struct gl_context *ctx)
     draw_prims(ctx, im->verts, im->count, im->prims, im->prim_count);
     ctx->draw.indexed = false;
     im->per_vertex_attribs = 0;
+    im->pos_size = 0;
+    im->stray = 0;
+    im->format_pending = 0;
     im->prim_count = 0;
     im->count = 0;
     lighting_batch_done(ctx);
@@ -112,46 +130,108 @@ void immediate_attrib_set(struct gl_context *ctx, unsigned attrib)
     if (im->inside) {
         immediate_flush_completed(ctx);
         im->per_vertex_attribs |= attrib;
-    } else if (im->count > 0) {
+    } else if (im->count == 0) {
+        im->format_pending |= attrib;
+    } else {
+        const int pos_size = im->pos_size;   /* Mesa's format only grows here */
         immediate_flush(ctx);
+        im->pos_size = pos_size;
         im->per_vertex_attribs |= attrib;
     }
 }
 
-void immediate_flush_completed(struct gl_context *ctx)
+/* Which vertices of an open block of `n` Mesa's vbo_copy_vertices carries into the next buffer when
+ * the buffer wraps (their indices into `carry`, returned count), and how many of the `n` the wrapped
+ * draw gets (`*draw_n`).  -1: not modelled (GL_LINE_LOOP, which Mesa turns into strips). */
+static int wrap_carry(GLenum mode, int n, int *draw_n, int carry[3])
+{
+    int copy;
+    *draw_n = n;
+    switch (mode) {
+    case GL_POINTS:    return 0;
+    case GL_LINES:     copy = n % 2; *draw_n = n - copy; break;
+    case GL_TRIANGLES: copy = n % 3; *draw_n = n - copy; break;
+    case GL_QUADS:     copy = n % 4; *draw_n = n - copy; break;
+    case GL_LINE_STRIP:
+        copy = n == 0 ? 0 : 1;
+        break;
+    case GL_TRIANGLE_FAN:
+    case GL_POLYGON:
+        /* the first vertex and the last one */
+        if (n == 0)
+            return 0;
+        carry[0] = 0;
+        if (n == 1)
+            return 1;
+        carry[1] = n - 1;
+        return 2;
+    case GL_TRIANGLE_STRIP:
+        /* an even number of triangles is drawn, so the facing of the rest does not change */
+        *draw_n = n - n % 2;
+        /* fall through */
+    case GL_QUAD_STRIP:
+        copy = n <= 1 ? n : 2 + n % 2;
+        break;
+    default:
+        return -1;
+    }
+    for (int k = 0; k < copy; k++)
+        carry[k] = n - copy + k;
+    return copy;
+}
+
+/* Mesa's vbo_exec_wrap_buffers: everything pending is drawn, the open block's vertices so far included,
+ * and the open block starts again with the vertices vbo_copy_vertices carries over.  With
+ * `split_strips` false a strip, fan, loop or polygon is carried over whole instead (not drawn yet). */
+static void wrap_open_block(struct gl_context *ctx, bool split_strips)
 {
     struct immediate *im = &ctx->immediate;
     if (!im->inside)
         return;
-    /* Mesa's vbo_exec_wrap_buffers: the open block's complete primitives go into the draw too and only
-     * the unfinished tail is carried over.  Done here for the independent primitive types; a strip,
-     * fan, loop or polygon is carried over whole (Mesa would split it: not modelled). */
     struct immediate_prim open = im->prims[im->prim_count];
     const int n_open = im->count - open.start;
-    int keep;
-    switch (open.mode) {
-    case GL_POINTS:    keep = 0; break;
-    case GL_LINES:     keep = n_open % 2; break;
-    case GL_TRIANGLES: keep = n_open % 3; break;
-    case GL_QUADS:     keep = n_open % 4; break;
-    default:           keep = n_open; break;
-    }
-    const int done = n_open - keep;
+    int carry[3], draw_n;
+    int n_carry = wrap_carry(open.mode, n_open, &draw_n, carry);
+    const bool independent = open.mode == GL_POINTS || open.mode == GL_LINES || open.mode == GL_TRIANGLES ||
+                             open.mode == GL_QUADS;
+    const bool whole = n_carry < 0 || (!split_strips && !independent);
+    if (whole)
+        draw_n = 0;
     int prims = im->prim_count;
-    if (done > 0) {
-        im->prims[prims].count = done;
+    if (draw_n > 0) {
+        im->prims[prims].count = draw_n;
         prims++;
     }
     if (prims == 0)
-        return;
+        return;   /* nothing to draw: the buffer keeps what it has */
     ctx->draw.uniform_attribs = ATTRIB_ALL & ~im->per_vertex_attribs;
-    draw_prims(ctx, im->verts, open.start + done, im->prims, prims);
-    memmove(im->verts, im->verts + open.start + done, (size_t)keep * sizeof(*im->verts));
-    im->count = keep;
+    draw_prims(ctx, im->verts, im->count, im->prims, prims);
+    im->stray = 0;
+    if (whole) {
+        memmove(im->verts, im->verts + open.start, (size_t)n_open * sizeof(*im->verts));
+        n_carry = n_open;
+    } else {
+        struct vertex kept[3];
+        for (int k = 0; k < n_carry; k++)
+            kept[k] = im->verts[open.start + carry[k]];
+        memcpy(im->verts, kept, (size_t)n_carry * sizeof(*im->verts));
+    }
+    im->count = n_carry;
     open.start = 0;
     open.count = 0;
     im->prims[0] = open;
     im->prim_count = 0;
+}
+
+void immediate_flush_completed(struct gl_context *ctx)
+{
+    /* (Mesa splits strips, fans and polygons here too: not modelled for attributes yet.) */
+    wrap_open_block(ctx, false);
+}
+
+void immediate_wrap(struct gl_context *ctx)
+{
+    wrap_open_block(ctx, true);
 }
 
 void immediate_fill_vertex(struct vertex *v, const struct current_attribs *cur, const GLfloat pos[4])
@@ -185,21 +265,46 @@ void immediate_emit_vertex(struct gl_context *ctx, GLfloat x, GLfloat y, GLfloat
     im->verts[im->count++].material_snapshot = ctx->lighting.current_snapshot;
 }
 
+void immediate_emit_vertex_sized(struct gl_context *ctx, int size, GLfloat x, GLfloat y, GLfloat z, GLfloat w)
+{
+    struct immediate *im = &ctx->immediate;
+    if (!im->inside) {
+        /* Outside glBegin/glEnd the vertex reaches no primitive, but Mesa's vbo still takes it into
+         * its buffer and vertex format (measured: then glBegin(GL_POLYGON); glEnd(); and a polygon
+         * of fewer components: the polygon is not drawn, see draw_prims). */
+        if (!im->from_list) {
+            im->pos_size = size > im->pos_size ? size : im->pos_size;
+            im->stray++;
+        }
+        return;
+    }
+    /* Mesa's vbo grows its vertex format when a glVertex has more components than the batch's
+     * position so far, and wraps the buffer to do it: what is pending is drawn, and the open block
+     * starts again with the carried-over vertices (measured: a GL_QUAD_STRIP of glVertex3f with one
+     * glVertex4f is drawn as two draws).  Display lists replay through their own path. */
+    if (!im->from_list && size > im->pos_size) {
+        if (im->pos_size > 0)
+            immediate_wrap(ctx);
+        im->pos_size = size;
+    }
+    immediate_emit_vertex(ctx, x, y, z, w);
+}
+
 /* ---- glVertex ---------------------------------------------------------------------------- */
 
 #define VERTEX_FAMILY(suffix, type)                                                                   \
     GLAPI void GLAPIENTRY glVertex2##suffix(type x, type y)                                           \
-    { GET_CONTEXT(ctx); immediate_emit_vertex(ctx, (GLfloat)x, (GLfloat)y, 0.0f, 1.0f); }                       \
+    { GET_CONTEXT(ctx); immediate_emit_vertex_sized(ctx, 2, (GLfloat)x, (GLfloat)y, 0.0f, 1.0f); }              \
     GLAPI void GLAPIENTRY glVertex3##suffix(type x, type y, type z)                                   \
-    { GET_CONTEXT(ctx); immediate_emit_vertex(ctx, (GLfloat)x, (GLfloat)y, (GLfloat)z, 1.0f); }                 \
+    { GET_CONTEXT(ctx); immediate_emit_vertex_sized(ctx, 3, (GLfloat)x, (GLfloat)y, (GLfloat)z, 1.0f); }        \
     GLAPI void GLAPIENTRY glVertex4##suffix(type x, type y, type z, type w)                           \
-    { GET_CONTEXT(ctx); immediate_emit_vertex(ctx, (GLfloat)x, (GLfloat)y, (GLfloat)z, (GLfloat)w); }           \
+    { GET_CONTEXT(ctx); immediate_emit_vertex_sized(ctx, 4, (GLfloat)x, (GLfloat)y, (GLfloat)z, (GLfloat)w); }  \
     GLAPI void GLAPIENTRY glVertex2##suffix##v(const type *v)                                         \
-    { GET_CONTEXT(ctx); if (v) immediate_emit_vertex(ctx, (GLfloat)v[0], (GLfloat)v[1], 0.0f, 1.0f); }          \
+    { GET_CONTEXT(ctx); if (v) immediate_emit_vertex_sized(ctx, 2, (GLfloat)v[0], (GLfloat)v[1], 0.0f, 1.0f); } \
     GLAPI void GLAPIENTRY glVertex3##suffix##v(const type *v)                                         \
-    { GET_CONTEXT(ctx); if (v) immediate_emit_vertex(ctx, (GLfloat)v[0], (GLfloat)v[1], (GLfloat)v[2], 1.0f); } \
+    { GET_CONTEXT(ctx); if (v) immediate_emit_vertex_sized(ctx, 3, (GLfloat)v[0], (GLfloat)v[1], (GLfloat)v[2], 1.0f); } \
     GLAPI void GLAPIENTRY glVertex4##suffix##v(const type *v)                                         \
-    { GET_CONTEXT(ctx); if (v) immediate_emit_vertex(ctx, (GLfloat)v[0], (GLfloat)v[1], (GLfloat)v[2], (GLfloat)v[3]); }
+    { GET_CONTEXT(ctx); if (v) immediate_emit_vertex_sized(ctx, 4, (GLfloat)v[0], (GLfloat)v[1], (GLfloat)v[2], (GLfloat)v[3]); }
 
 VERTEX_FAMILY(s, GLshort)
 VERTEX_FAMILY(i, GLint)

@@ -101,6 +101,16 @@ struct immediate {
      * glBegin/glEnd or while vertices are pending (Mesa's vbo then adds the attribute to the vertex
      * format); an input never set that way is a uniform for the batch's draw. */
     unsigned per_vertex_attribs;
+    /* Components of the batch's position (Mesa's vbo vertex format: 0 until the first glVertex, then
+     * the largest glVertex size seen; reset when the batch is drawn).  A larger glVertex inside
+     * glBegin/glEnd wraps the buffer (immediate_wrap). */
+    int pos_size;
+    /* glVertex calls outside glBegin/glEnd since the batch began: Mesa's vbo stores them in its
+     * buffer (they belong to no primitive, so they are never drawn). */
+    int stray;
+    /* ATTRIB_* set outside glBegin/glEnd with no vertex pending: Mesa adds them to its vertex format
+     * too, and glBegin drops them again (a flush) unless a stray glVertex gave the format a position. */
+    unsigned format_pending;
 };
 
 /* Note that the input `attrib` (ATTRIB_*) was just set by glColor, glNormal, ... .  As Mesa's vbo
@@ -116,9 +126,15 @@ void immediate_flush(struct gl_context *ctx);
 /* Between glBegin and glEnd: draw the blocks completed before the open one as a draw of their own and
  * keep the open block's vertices (Mesa's vbo does this when a new per-vertex attribute appears). */
 void immediate_flush_completed(struct gl_context *ctx);
+/* Between glBegin and glEnd: draw everything pending, the open block's vertices so far included, and
+ * start the open block again with the vertices Mesa's vbo_copy_vertices carries over (a position of a
+ * larger size makes Mesa's vbo wrap its buffer this way). */
+void immediate_wrap(struct gl_context *ctx);
 void immediate_init(struct immediate *im);
 /* Append a vertex with the current attributes (inside glBegin/glEnd only). */
 void immediate_emit_vertex(struct gl_context *ctx, GLfloat x, GLfloat y, GLfloat z, GLfloat w);
+/* The same for a glVertex{size}* call: a size above the batch's position size wraps first. */
+void immediate_emit_vertex_sized(struct gl_context *ctx, int size, GLfloat x, GLfloat y, GLfloat z, GLfloat w);
 /* Fill a pipeline vertex's inputs from attribute values and a position. */
 void immediate_fill_vertex(struct vertex *v, const struct current_attribs *cur, const GLfloat pos[4]);
 void immediate_free(struct immediate *im);
