@@ -77,6 +77,11 @@ static void select_record(struct feedback_state *fs, GLuint value)
 static GLuint hit_z(GLfloat z)
 {
     const float scaled = (GLfloat)0xffffffffu * z;
+    /* Mesa's float-to-GLuint conversion is x86's 64-bit truncation: a NaN or a value outside the
+     * 64-bit range (an infinite or huge window z) gives 0x8000000000000000, whose low 32 bits are 0.
+     * The same here without C's undefined conversion. */
+    if (!(scaled >= -9223372036854775808.0f && scaled < 9223372036854775808.0f))
+        return 0;
     return (GLuint)(long long)scaled;
 }
 

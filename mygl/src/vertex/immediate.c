@@ -208,9 +208,10 @@ static void wrap_open_block(struct gl_context *ctx, bool split_strips)
     draw_prims(ctx, im->verts, im->count, im->prims, prims);
     im->stray = 0;
     if (whole) {
-        memmove(im->verts, im->verts + open.start, (size_t)n_open * sizeof(*im->verts));
         n_carry = n_open;
-    } else {
+        if (n_open > 0)   /* (an empty block can be all the buffer holds: no array yet) */
+            memmove(im->verts, im->verts + open.start, (size_t)n_open * sizeof(*im->verts));
+    } else if (n_carry > 0) {
         struct vertex kept[3];
         for (int k = 0; k < n_carry; k++)
             kept[k] = im->verts[open.start + carry[k]];
