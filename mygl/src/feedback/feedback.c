@@ -298,12 +298,14 @@ GLAPI void GLAPIENTRY glPushName(GLuint name)
     if (fs->render_mode != GL_SELECT)
         return;
     FLUSH_VERTICES(ctx);
-    if (fs->hit_flag)
-        write_hit_record(fs);
+    /* A push onto a full stack or a pop from an empty one writes no hit record (measured: the hits
+     * before and after it make one record). */
     if (fs->name_depth >= MYGL_MAX_NAME_STACK_DEPTH) {
         gl_error(ctx, GL_STACK_OVERFLOW);
         return;
     }
+    if (fs->hit_flag)
+        write_hit_record(fs);
     fs->name_stack[fs->name_depth++] = name;
 }
 
@@ -314,11 +316,11 @@ GLAPI void GLAPIENTRY glPopName(void)
     if (fs->render_mode != GL_SELECT)
         return;
     FLUSH_VERTICES(ctx);
-    if (fs->hit_flag)
-        write_hit_record(fs);
     if (fs->name_depth == 0) {
         gl_error(ctx, GL_STACK_UNDERFLOW);
         return;
     }
+    if (fs->hit_flag)
+        write_hit_record(fs);
     fs->name_depth--;
 }

@@ -348,7 +348,7 @@ static void draw_elements_common(struct gl_context *ctx, GLenum mode, GLsizei co
         arrays_fetch(ctx, index, &cur, pos);
         immediate_fill_vertex(&verts[k], &cur, pos);
     }
-    const struct immediate_prim prim = { mode, 0, count };
+    const struct immediate_prim prim = { mode, 0, count, false };
     ctx->draw.indexed = indices != NULL;
     ctx->draw.uniform_attribs = arrays_uniform_attribs(ctx);
     draw_prims(ctx, verts, count, &prim, 1);

@@ -230,8 +230,11 @@ static void post_clip_tri(struct gl_context *ctx, const struct vertex *v0, const
     const bool ccw = det < 0.0f;
     const bool front = (ctx->polygon.front_face == GL_CCW) == ccw;
     if (ctx->polygon.cull_enabled) {
+        /* The cull stage takes a zero-area triangle for a back face whatever glFrontFace says
+         * (measured in feedback: culled by GL_BACK, kept by GL_FRONT, with GL_CW and GL_CCW fronts). */
+        const bool cull_front = front && det != 0.0f;
         const GLenum cull = ctx->polygon.cull_face;
-        if (cull == GL_FRONT_AND_BACK || (cull == GL_FRONT && front) || (cull == GL_BACK && !front))
+        if (cull == GL_FRONT_AND_BACK || (cull == GL_FRONT && cull_front) || (cull == GL_BACK && !cull_front))
             return;
     }
     const GLenum mode = ctx->lines_points.polygon_mode[front ? 0 : 1];

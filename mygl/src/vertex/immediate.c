@@ -23,6 +23,25 @@ void immediate_free(struct immediate *im)
     im->count = im->capacity = 0;
 }
 
+/* Room for `n` vertices in the immediate buffer (GL_OUT_OF_MEMORY and false if there is none). */
+static bool ensure_capacity(struct gl_context *ctx, int n)
+{
+    struct immediate *im = &ctx->immediate;
+    if (n <= im->capacity)
+        return true;
+    int cap = im->capacity ? im->capacity : 1024;
+    while (cap < n)
+        cap *= 2;
+    struct vertex *v = realloc(im->verts, (size_t)cap * sizeof(*v));
+    if (!v) {
+        gl_error(ctx, GL_OUT_OF_MEMORY);
+        return false;
+    }
+    im->verts = v;
+    im->capacity = cap;
+    return true;
+}
+
 static bool valid_mode(GLenum mode)
 {
     return mode <= GL_POLYGON;   /* GL_POINTS (0) .. GL_POLYGON (9) */
@@ -50,6 +69,7 @@ GLAPI void GLAPIENTRY glBegin(GLenum mode)
     im->prims[im->prim_count].mode = mode;
     im->prims[im->prim_count].start = im->count;
     im->prims[im->prim_count].count = 0;
+    im->prims[im->prim_count].continued = false;
 }
 
 /* Mesa's vbo merges adjacent draws of the same mode for the primitive types whose vertices stand
@@ -78,6 +98,15 @@ GLAPI void GLAPIENTRY glEnd(void)
     im->inside = false;
     struct immediate_prim *p = &im->prims[im->prim_count];
     p->count = im->count - p->start;
+    if (p->mode == GL_LINE_LOOP && p->continued) {
+        /* The last section of a wrapped loop (Mesa's glEnd): its first vertex, the loop's first,
+         * goes to the end too and the section is drawn as a strip from its second vertex. */
+        if (ensure_capacity(ctx, im->count + 1)) {
+            im->verts[im->count++] = im->verts[p->start];
+            p->start++;
+            p->mode = GL_LINE_STRIP;
+        }
+    }
     /* An empty block stays in Mesa's primitive list while vertices are pending (it only disappears
      * when the buffer wraps with none pending), and the draw it is part of skips it, or more: see
      * draw_prims. */
@@ -142,7 +171,7 @@ void immediate_attrib_set(struct gl_context *ctx, unsigned attrib)
 
 /* Which vertices of an open block of `n` Mesa's vbo_copy_vertices carries into the next buffer when
  * the buffer wraps (their indices into `carry`, returned count), and how many of the `n` the wrapped
- * draw gets (`*draw_n`).  -1: not modelled (GL_LINE_LOOP, which Mesa turns into strips). */
+ * draw gets (`*draw_n`).  -1: not modelled. */
 static int wrap_carry(GLenum mode, int n, int *draw_n, int carry[3])
 {
     int copy;
@@ -155,6 +184,7 @@ static int wrap_carry(GLenum mode, int n, int *draw_n, int carry[3])
     case GL_LINE_STRIP:
         copy = n == 0 ? 0 : 1;
         break;
+    case GL_LINE_LOOP:   /* (the section drawn is a strip: wrap_open_block) */
     case GL_TRIANGLE_FAN:
     case GL_POLYGON:
         /* the first vertex and the last one */
@@ -195,11 +225,29 @@ static void wrap_open_block(struct gl_context *ctx, bool split_strips)
     const bool independent = open.mode == GL_POINTS || open.mode == GL_LINES || open.mode == GL_TRIANGLES ||
                              open.mode == GL_QUADS;
     const bool whole = n_carry < 0 || (!split_strips && !independent);
+    if (open.mode == GL_LINE_LOOP && open.continued && n_open > 0) {
+        /* A later section of a wrapped loop: Mesa counts it without its first vertex, then carries the
+         * first vertex and the one at (count - 1) from the first: the second-to-last, not the last
+         * (measured: a loop wrapped twice loses the segment into its second wrap's vertex). */
+        const int m = n_open - 1;
+        n_carry = m == 0 ? 0 : m == 1 ? 1 : 2;
+        carry[0] = 0;
+        carry[1] = m - 1;
+    }
     if (whole)
         draw_n = 0;
     int prims = im->prim_count;
     if (draw_n > 0) {
         im->prims[prims].count = draw_n;
+        if (open.mode == GL_LINE_LOOP && !whole) {
+            /* Mesa draws a wrapped loop's sections as strips; a later section leaves out its first
+             * vertex (the loop's first, kept for the closing segment). */
+            im->prims[prims].mode = GL_LINE_STRIP;
+            if (open.continued) {
+                im->prims[prims].start++;
+                im->prims[prims].count--;
+            }
+        }
         prims++;
     }
     if (prims == 0)
@@ -220,14 +268,16 @@ static void wrap_open_block(struct gl_context *ctx, bool split_strips)
     im->count = n_carry;
     open.start = 0;
     open.count = 0;
+    /* Mesa unsets the begin marker unless every vertex of the section was carried over. */
+    if (open.mode == GL_LINE_LOOP && !whole && n_carry != n_open)
+        open.continued = true;
     im->prims[0] = open;
     im->prim_count = 0;
 }
 
 void immediate_flush_completed(struct gl_context *ctx)
 {
-    /* (Mesa splits strips, fans and polygons here too: not modelled for attributes yet.) */
-    wrap_open_block(ctx, false);
+    wrap_open_block(ctx, true);
 }
 
 void immediate_wrap(struct gl_context *ctx)
@@ -251,16 +301,8 @@ void immediate_emit_vertex(struct gl_context *ctx, GLfloat x, GLfloat y, GLfloat
     struct immediate *im = &ctx->immediate;
     if (!im->inside)
         return; /* outside Begin/End a glVertex has no effect (GL 1.5, §2.6.3) */
-    if (im->count == im->capacity) {
-        const int cap = im->capacity ? im->capacity * 2 : 1024;
-        struct vertex *v = realloc(im->verts, (size_t)cap * sizeof(*v));
-        if (!v) {
-            gl_error(ctx, GL_OUT_OF_MEMORY);
-            return;
-        }
-        im->verts = v;
-        im->capacity = cap;
-    }
+    if (!ensure_capacity(ctx, im->count + 1))
+        return;
     const GLfloat pos[4] = { x, y, z, w };
     immediate_fill_vertex(&im->verts[im->count], &ctx->current, pos);
     im->verts[im->count++].material_snapshot = ctx->lighting.current_snapshot;

@@ -85,6 +85,7 @@ struct vertex {
 struct immediate_prim {
     GLenum mode;
     int start, count;
+    bool continued;   /* a GL_LINE_LOOP block restarted by a buffer wrap (Mesa's begin marker unset) */
 };
 
 #define IMMEDIATE_MAX_PRIMS 64
