@@ -78,6 +78,11 @@ static void select_record(struct feedback_state *fs, GLuint value)
 static GLuint hit_z(GLfloat z)
 {
     const float scaled = (GLfloat)0xffffffffu * z;
+    /* Mesa's float-to-GLuint conversion is x86's 64-bit truncation: a NaN or a value outside the
+     * 64-bit range (an infinite or huge window z) gives 0x8000000000000000, whose low 32 bits are 0.
+     * The same here without C's undefined conversion. */
+    if (!(scaled >= -9223372036854775808.0f && scaled < 9223372036854775808.0f))
+        return 0;
     return (GLuint)(long long)scaled;
 }
 
@@ -294,12 +299,14 @@ GLAPI void GLAPIENTRY glPushName(GLuint name)
     if (fs->render_mode != GL_SELECT)
         return;
     FLUSH_VERTICES(ctx);
-    if (fs->hit_flag)
-        write_hit_record(fs);
+    /* A push onto a full stack or a pop from an empty one writes no hit record (measured: the hits
+     * before and after it make one record). */
     if (fs->name_depth >= MYGL_MAX_NAME_STACK_DEPTH) {
         gl_error(ctx, GL_STACK_OVERFLOW);
         return;
     }
+    if (fs->hit_flag)
+        write_hit_record(fs);
     fs->name_stack[fs->name_depth++] = name;
 }
 
@@ -310,11 +317,11 @@ GLAPI void GLAPIENTRY glPopName(void)
     if (fs->render_mode != GL_SELECT)
         return;
     FLUSH_VERTICES(ctx);
-    if (fs->hit_flag)
-        write_hit_record(fs);
     if (fs->name_depth == 0) {
         gl_error(ctx, GL_STACK_UNDERFLOW);
         return;
     }
+    if (fs->hit_flag)
+        write_hit_record(fs);
     fs->name_depth--;
 }

@@ -348,7 +348,7 @@ static void draw_elements_common(struct gl_context *ctx, GLenum mode, GLsizei co
         arrays_fetch(ctx, index, &cur, pos);
         immediate_fill_vertex(&verts[k], &cur, pos);
     }
-    const struct immediate_prim prim = { mode, 0, count };
+    const struct immediate_prim prim = { mode, 0, count, false };
     ctx->draw.indexed = indices != NULL;
     ctx->draw.uniform_attribs = arrays_uniform_attribs(ctx);
     draw_prims(ctx, verts, count, &prim, 1);
@@ -447,6 +447,19 @@ GLAPI void GLAPIENTRY glMultiDrawArrays(GLenum mode, const GLint *first, const G
         return;
     }
     if (!first || !count)
+        return;
+    for (GLsizei i = 0; i < primcount; i++)
+        if (count[i] < 0) {
+            gl_error(ctx, GL_INVALID_VALUE);
+            return;
+        }
+    if (!valid_mode(mode)) {
+        gl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    /* One multi-draw in llvmpipe, which draws nothing of it when the first count is 0 (measured:
+     * counts {0, 4} draw nothing, {4, 0} the four vertices). */
+    if (primcount > 0 && count[0] == 0)
         return;
     for (GLsizei i = 0; i < primcount; i++)
         glDrawArrays(mode, first[i], count[i]);
