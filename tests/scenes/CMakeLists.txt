@@ -77,7 +77,9 @@ if(TARGET scene-runner-mygl AND TARGET mygl-compare)
         COMMAND ${CMAKE_COMMAND} -DRUNNER=$<TARGET_FILE:scene-runner-mygl> -DCOMPARE=$<TARGET_FILE:mygl-compare>
                 -DSCENE=${_name} -DTYPE=${_type} -DREFERENCE=${_refs}/${_type}/${_name}.${_ext}
                 -DOUTDIR=${_out}/mygl-${_type} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_scene.cmake)
-      set_tests_properties(scene_${_type}_${_name} PROPERTIES ENVIRONMENT ${_env} LABELS "scenes;mygl;${_type}")
+      # Two rasterizer threads: with the 3 of scene_* and the 1 of scene_scalar_*, every count up to 3 is run.
+      set_tests_properties(scene_${_type}_${_name} PROPERTIES ENVIRONMENT "${_env};MYGL_NUM_THREADS=2"
+                           LABELS "scenes;mygl;${_type}")
     endforeach()
   endforeach()
   # The mygl runner must run on libmygl alone: no Mesa libGL, libOSMesa or libGLU anywhere in its closure.
