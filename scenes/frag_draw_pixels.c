@@ -50,7 +50,9 @@ static void draw(void)
         const float py = 40.0f + 24.0f * (float)(k / 3) + (zooms[k][1] < 0 ? 20.0f : 0.0f);
         glPixelZoom(zooms[k][0], zooms[k][1]);
         glWindowPos2f(px + 0.3f, py + 0.6f);
-        glDrawPixels(k == 5 ? 13 : 20, k == 5 ? 9 : 12, formats[k % 4], GL_UNSIGNED_BYTE, k == 5 ? lum : img);
+        /* the 13x9 luminance image is one byte a pixel: only GL_LUMINANCE reads it within bounds */
+        glDrawPixels(k == 5 ? 13 : 20, k == 5 ? 9 : 12, k == 5 ? GL_LUMINANCE : formats[k % 4], GL_UNSIGNED_BYTE,
+                     k == 5 ? lum : img);
     }
     /* off the edges: the zoomed quad is clipped */
     glPixelZoom(2.3f, 1.5f);

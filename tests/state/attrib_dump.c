@@ -322,7 +322,8 @@ static void special_cases(void *buf)
     glPushAttrib(GL_LIGHTING_BIT | GL_TRANSFORM_BIT | GL_TEXTURE_BIT);
     glLoadIdentity();
     glTranslatef(3, 0, 0);
-    glLightfv(GL_LIGHT1, GL_POSITION, dir);
+    const GLfloat far_pos[4] = { 0, 1, -1, 0 };   /* GL_POSITION reads four values */
+    glLightfv(GL_LIGHT1, GL_POSITION, far_pos);
     glClipPlane(GL_CLIP_PLANE2, plane);
     glTexGenfv(GL_S, GL_EYE_PLANE, pos);
     glScalef(2, 2, 2);
