@@ -158,11 +158,6 @@ void raster_pool_destroy(struct raster_pool *pool)
     free(pool);
 }
 
-int raster_pool_size(const struct raster_pool *pool)
-{
-    return pool ? pool->size : 1;
-}
-
 void raster_pool_run(struct raster_pool *pool, raster_job_fn fn, void *arg, struct span *caller_span)
 {
     pthread_mutex_lock(&pool->lock);

@@ -24,7 +24,6 @@ int raster_threads_configured(void);
  * started (the caller then rasterizes alone). */
 struct raster_pool *raster_pool_create(int threads);
 void raster_pool_destroy(struct raster_pool *pool);
-int raster_pool_size(const struct raster_pool *pool);
 
 /* Run fn on every worker, the calling thread as worker 0 with `caller_span`; returns when all are done. */
 void raster_pool_run(struct raster_pool *pool, raster_job_fn fn, void *arg, struct span *caller_span);

@@ -224,63 +224,6 @@ static void shade_run(struct gl_context *ctx, struct span *sp, const struct tri_
     }
 }
 
-/* One triangle's rows after setup: what every worker needs to shade its share. */
-struct tri_job {
-    struct gl_context *ctx;
-    const struct tri_shader *ts;
-    const struct edge *e;          /* the three edges */
-    bool front;
-    int64_t px0, px1, py0, py1;    /* the bounding box, clipped to the framebuffer */
-};
-
-/* Shade rows y0..y1 of a job with span sp. */
-struct tri_job_rows {
-    const struct tri_job *job;
-    struct span *sp;
-};
-
-static void tri_job_row(void *data, int y, int x0, int x1)
-{
-    const struct tri_job_rows *r = data;
-    shade_run(r->job->ctx, r->sp, r->job->ts, r->job->front, y, x0, x1);
-}
-
-static void tri_job_shade(const struct tri_job *t, struct span *sp, int64_t y0, int64_t y1)
-{
-    struct tri_job_rows rows = { t, sp };
-    covered_runs(t->e, t->px0, t->px1, y0, y1, tri_job_row, &rows);
-}
-
-/* Rows are dealt out in bands of TRI_BAND_ROWS, band b to worker b % workers: each framebuffer row
- * belongs to one worker, so the pixels and the order in which each is written do not depend on the
- * thread count.  A band is an even number of rows, keeping each 2x2 quad's two rows together. */
-enum { TRI_BAND_ROWS = 8, TRI_PARALLEL_MIN_PIXELS = 4096 };
-
-static void tri_job_worker(void *arg, int worker, int workers, struct span *sp)
-{
-    const struct tri_job *t = arg;
-    const int64_t first = t->py0 - (t->py0 % TRI_BAND_ROWS);   /* bands are aligned to framebuffer rows */
-    for (int64_t b = first + (int64_t)worker * TRI_BAND_ROWS; b <= t->py1; b += (int64_t)workers * TRI_BAND_ROWS) {
-        const int64_t y0 = b < t->py0 ? t->py0 : b;
-        const int64_t y1 = b + TRI_BAND_ROWS - 1 < t->py1 ? b + TRI_BAND_ROWS - 1 : t->py1;
-        tri_job_shade(t, sp, y0, y1);
-    }
-}
-
-/* The pool to spread a triangle over, or NULL to shade it on this thread: small triangles are not
- * worth a fork-join, and an active occlusion query counts into one shared total. */
-static struct raster_pool *tri_pool(struct gl_context *ctx, int64_t width, int64_t height)
-{
-    if (ctx->raster_threads < 2 || height <= TRI_BAND_ROWS || width * height < TRI_PARALLEL_MIN_PIXELS ||
-        ctx->queries.active)
-        return NULL;
-    if (!ctx->raster_pool_tried) {
-        ctx->raster_pool_tried = true;
-        ctx->raster_pool = raster_pool_create(ctx->raster_threads);
-    }
-    return ctx->raster_pool;
-}
-
 static bool is_front(const struct gl_context *ctx, bool ccw)
 {
     return (ctx->polygon.front_face == GL_CCW) == ccw;
@@ -373,6 +316,63 @@ static void tri_rows(const struct tri_geometry *g, void (*fn)(void *data, int y,
     covered_runs(g->e, g->px0, g->px1, g->py0, g->py1, fn, data);
 }
 
+/* One triangle's rows after setup: what every worker needs to shade its share. */
+struct tri_job {
+    struct gl_context *ctx;
+    const struct tri_shader *ts;
+    const struct tri_geometry *g;  /* edges and the bounding box, clipped to the framebuffer */
+    bool front;
+};
+
+/* Shade rows y0..y1 of a job with span sp. */
+struct tri_job_rows {
+    const struct tri_job *job;
+    struct span *sp;
+};
+
+static void tri_job_row(void *data, int y, int x0, int x1)
+{
+    const struct tri_job_rows *r = data;
+    shade_run(r->job->ctx, r->sp, r->job->ts, r->job->front, y, x0, x1);
+}
+
+static void tri_job_shade(const struct tri_job *t, struct span *sp, int64_t y0, int64_t y1)
+{
+    struct tri_job_rows rows = { t, sp };
+    covered_runs(t->g->e, t->g->px0, t->g->px1, y0, y1, tri_job_row, &rows);
+}
+
+/* Rows are dealt out in bands of TRI_BAND_ROWS, band b to worker b % workers: each framebuffer row
+ * belongs to one worker, so the pixels and the order in which each is written do not depend on the
+ * thread count.  A band is an even number of rows, keeping each 2x2 quad's two rows together. */
+enum { TRI_BAND_ROWS = 8, TRI_PARALLEL_MIN_PIXELS = 4096 };
+
+static void tri_job_worker(void *arg, int worker, int workers, struct span *sp)
+{
+    const struct tri_job *t = arg;
+    const int64_t py0 = t->g->py0, py1 = t->g->py1;
+    const int64_t first = py0 - (py0 % TRI_BAND_ROWS);   /* bands are aligned to framebuffer rows */
+    for (int64_t b = first + (int64_t)worker * TRI_BAND_ROWS; b <= py1; b += (int64_t)workers * TRI_BAND_ROWS) {
+        const int64_t y0 = b < py0 ? py0 : b;
+        const int64_t y1 = b + TRI_BAND_ROWS - 1 < py1 ? b + TRI_BAND_ROWS - 1 : py1;
+        tri_job_shade(t, sp, y0, y1);
+    }
+}
+
+/* The pool to spread a triangle over, or NULL to shade it on this thread: small triangles are not
+ * worth a fork-join, and an active occlusion query counts into one shared total. */
+static struct raster_pool *tri_pool(struct gl_context *ctx, int64_t width, int64_t height)
+{
+    if (ctx->raster_threads < 2 || height <= TRI_BAND_ROWS || width * height < TRI_PARALLEL_MIN_PIXELS ||
+        ctx->queries.active)
+        return NULL;
+    if (!ctx->raster_pool_tried) {
+        ctx->raster_pool_tried = true;
+        ctx->raster_pool = raster_pool_create(ctx->raster_threads);
+    }
+    return ctx->raster_pool;
+}
+
 void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const struct vertex *v1,
                      const struct vertex *v2, const struct vertex *provoking)
 {
@@ -439,7 +439,7 @@ void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const stru
         }
     }
 
-    const struct tri_job job = { ctx, &ts, g.e, front, g.px0, g.px1, g.py0, g.py1 };
+    const struct tri_job job = { ctx, &ts, &g, front };
     struct raster_pool *pool = tri_pool(ctx, g.px1 - g.px0 + 1, g.py1 - g.py0 + 1);
     if (pool)
         raster_pool_run(pool, tri_job_worker, (void *)&job, ctx->span);
