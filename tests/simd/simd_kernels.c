@@ -1,4 +1,5 @@
-/* simd_kernels: every SIMD span kernel (SSE2, and AVX2 where the CPU has it) must give the scalar
+/* simd_kernels: every SIMD span kernel (and the direct kernel, also against the separate kernels in
+ * sequence) (SSE2, and AVX2 where the CPU has it) must give the scalar
  * reference's bits, on random inputs mixed with special values (0, -0, 1, values just around 1 and
  * 0.5/255 steps, huge, inf, NaN), every span length 0..SPAN_MAX and every depth function and format. */
 #include "rasterize/span_kernels.h"
@@ -62,6 +63,7 @@ struct kernels {
     int (*depth_test)(unsigned, bool, bool, const float *, uint32_t *, uint8_t *, int);
     void (*to_rgba8)(const float *, const float *, const float *, const float *, int, uint8_t *);
     void (*store_rgba8)(const uint8_t *, const uint8_t *, int, uint8_t *);
+    void (*direct_rgba8)(const struct span_direct *, const struct span_run *, int, uint32_t *, uint8_t *, int);
 };
 
 static long compare(const struct kernels *k)
@@ -135,18 +137,112 @@ static long compare(const struct kernels *k)
     return checks;
 }
 
+static struct span_plane rnd_plane(void)
+{
+    const struct span_plane p = { rndf(), (rnd() & 1) ? rndf() : rndf() * 1e-3f, rndf() };
+    return p;
+}
+
+/* The direct kernel (span_direct_rgba8) composed from the separate scalar kernels, as the general path
+ * runs them: z, depth test, 1/w, varyings, unorm8, masked store. */
+static void direct_run_by_parts(const struct span_direct *d, float fy, int x0, int n, uint32_t *zrow, uint8_t *crow)
+{
+    static float z[N + PAD], rw[N + PAD], c[4][N + PAD];
+    static uint8_t live[N], px[4 * N + 16];
+    memset(live, 1, sizeof(live));
+    if (d->depth) {
+        span_eval_z_scalar(d->z.a0, d->z.dadx, d->z.dady, fy, x0, n, d->offset, d->off, z);
+        span_depth_test_scalar(d->func, d->z16, d->zwrite, z, zrow, live, n);
+    }
+    span_eval_rw_scalar(d->w.a0, d->w.dadx, d->w.dady, fy, x0, n, rw);
+    for (int ch = 0; ch < 4; ch++) {
+        if (d->constant[ch])
+            span_fill_scalar(d->value[ch], n, c[ch]);
+        else
+            span_eval_attr_scalar(d->c[ch].a0, d->c[ch].dadx, d->c[ch].dady, fy, x0, n, rw, c[ch]);
+    }
+    span_to_rgba8_scalar(c[0], c[1], c[2], c[3], n, px);
+    span_store_rgba8_scalar(px, live, n, crow);
+}
+
+static void direct_by_parts(const struct span_direct *d, const struct span_run *runs, int nruns, uint32_t *depth,
+                            uint8_t *color, int stride)
+{
+    for (int r = 0; r < nruns; r++) {
+        const size_t base = (size_t)runs[r].y * (size_t)stride + (size_t)runs[r].x0;
+        direct_run_by_parts(d, (float)runs[r].y, runs[r].x0, runs[r].n, depth + base, color + 4 * base);
+    }
+}
+
+/* The direct kernels against direct_by_parts: runs of every length 0..N on the rows of a small buffer,
+ * every depth function and format; every depth value and pixel outside the runs must stay untouched. */
+static long compare_direct(const struct kernels *k)
+{
+    enum { W = N + 8, H = 4, RUNS = 3 };   /* runs at x0 < 8 of rows y < H of a W x H buffer */
+    static uint32_t zr1[W * H], zr2[W * H], zr3[W * H];
+    static uint8_t cr1[4 * W * H], cr2[4 * W * H], cr3[4 * W * H];
+    long checks = 0;
+    for (int iter = 0; iter < 4000; iter++) {
+        struct span_run runs[RUNS];
+        const int nruns = 1 + (int)(rnd() % RUNS);
+        for (int r = 0; r < nruns; r++) {
+            runs[r].y = r;   /* distinct rows, as a triangle's runs are */
+            runs[r].x0 = (int)(rnd() % 8);
+            runs[r].n = r == 0 ? iter % (N + 1) : (int)(rnd() % (N + 1));
+        }
+        struct span_direct d;
+        d.z = rnd_plane();
+        if (rnd() & 1) {   /* mostly z in range, as geometry gives it */
+            d.z.a0 = (float)(rnd() % 1000) / 1000.0f;
+            d.z.dadx = ((float)(rnd() % 2001) - 1000.0f) * 1e-6f;
+            d.z.dady = ((float)(rnd() % 2001) - 1000.0f) * 1e-6f;
+        }
+        d.w = rnd_plane();
+        const unsigned kind = rnd() % 3;   /* all interpolated, all constant, or a mix */
+        for (int ch = 0; ch < 4; ch++) {
+            d.constant[ch] = kind == 1 || (kind == 2 && (rnd() & 1));
+            d.value[ch] = rndf();
+            d.c[ch] = rnd_plane();
+            if (rnd() & 1) {   /* colours in range for most pixels */
+                d.c[ch].a0 = (float)(rnd() % 1000) / 1000.0f;
+                d.c[ch].dadx = ((float)(rnd() % 2001) - 1000.0f) * 1e-5f;
+                d.c[ch].dady = ((float)(rnd() % 2001) - 1000.0f) * 1e-5f;
+            }
+        }
+        d.offset = rnd() & 1;
+        d.off = rndf() * 0.01f;
+        d.depth = (rnd() % 4) != 0;
+        d.z16 = rnd() & 1;
+        d.zwrite = rnd() & 1;
+        d.func = rnd() % 8;
+        for (int i = 0; i < W * H; i++)
+            zr1[i] = zr2[i] = zr3[i] = d.z16 ? rnd() & 0xffff : rnd() & 0xffffff;
+        for (int i = 0; i < 4 * W * H; i++)
+            cr1[i] = cr2[i] = cr3[i] = (uint8_t)rnd();
+        direct_by_parts(&d, runs, nruns, zr1, cr1, W);
+        span_direct_rgba8_scalar(&d, runs, nruns, zr2, cr2, W);
+        k->direct_rgba8(&d, runs, nruns, zr3, cr3, W);
+        check(memcmp(zr1, zr2, sizeof(zr1)) == 0 && memcmp(cr1, cr2, sizeof(cr1)) == 0, "scalar", "direct_rgba8",
+              runs[0].n, iter);
+        check(memcmp(zr1, zr3, sizeof(zr1)) == 0 && memcmp(cr1, cr3, sizeof(cr1)) == 0, k->name, "direct_rgba8",
+              runs[0].n, iter);
+        checks += 2;
+    }
+    return checks;
+}
+
 int main(void)
 {
     static const struct kernels sse2 = { "sse2", span_eval_z_sse2, span_eval_rw_sse2, span_eval_attr_sse2,
                                          span_fill_sse2, span_depth_test_sse2, span_to_rgba8_sse2,
-                                         span_store_rgba8_sse2 };
+                                         span_store_rgba8_sse2, span_direct_rgba8_sse2 };
     static const struct kernels avx2 = { "avx2", span_eval_z_avx2, span_eval_rw_avx2, span_eval_attr_avx2,
                                          span_fill_avx2, span_depth_test_avx2, span_to_rgba8_avx2,
-                                         span_store_rgba8_avx2 };
-    long checks = compare(&sse2);
+                                         span_store_rgba8_avx2, span_direct_rgba8_avx2 };
+    long checks = compare(&sse2) + compare_direct(&sse2);
     /* The AVX2 kernels can only run where the CPU has AVX2; say so when it does not. */
     if (span_cpu_has_avx2())
-        checks += compare(&avx2);
+        checks += compare(&avx2) + compare_direct(&avx2);
     else
         printf("this CPU has no AVX2: only the SSE2 kernels were compared\n");
     printf("%ld kernel comparisons, %d mismatches\n", checks, failures);

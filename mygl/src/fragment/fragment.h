@@ -18,6 +18,10 @@ void fragment_process_span(struct gl_context *ctx, struct span *sp);
  * stencil and depth tests run ahead of the varyings; returns whether any fragment is still live
  * (if so, fragment_process_span() on this span skips those tests). */
 bool fragment_early_depth_ok(const struct gl_context *ctx);
+/* Whether the current draw's fragment stages reduce to the depth test and a plain RGBA8 colour write,
+ * so that a rasteriser may hand its spans to span_direct_rgba8 (rasterize/span_kernels.h) instead of
+ * fragment_process_span(); the pixels and depth values are the same. */
+bool fragment_direct_rgba8_ok(const struct gl_context *ctx);
 bool fragment_early_tests(struct gl_context *ctx, struct span *sp);
 
 /* Stages (each ignores fragments whose live flag is 0). */

@@ -89,6 +89,31 @@ AVX2_FN static inline void store_live8(uint8_t *live, __m256i mask)
     _mm_storel_epi64((__m128i *)(void *)live, bytes);
 }
 
+/* Eight Z24 or Z16 depth values of z (in [0, 1]), and whether each passes func (1..7) against the stored s. */
+AVX2_FN static inline __m256i depth_value8(bool z16, __m256 zf)
+{
+    return z16 ? _mm256_and_si256(_mm256_castps_si256(_mm256_add_ps(_mm256_mul_ps(zf, _mm256_set1_ps(65535.0f / 65536.0f)),
+                                                                    _mm256_set1_ps(128.0f))),
+                                  _mm256_set1_epi32(0xffff))
+               : _mm256_cvtps_epi32(_mm256_mul_ps(zf, _mm256_set1_ps(16777215.0f)));
+}
+
+AVX2_FN static inline __m256i depth_pass8(unsigned func, __m256i v, __m256i s)
+{
+    /* unsigned compares as signed ones on sign-flipped values */
+    const __m256i sign = _mm256_set1_epi32((int)0x80000000u), ones = _mm256_set1_epi32(-1);
+    const __m256i vs = _mm256_xor_si256(v, sign), ss = _mm256_xor_si256(s, sign);
+    switch (func) {
+    case 1: return _mm256_cmpgt_epi32(ss, vs);                              /* v <  s */
+    case 2: return _mm256_cmpeq_epi32(vs, ss);                              /* v == s */
+    case 3: return _mm256_xor_si256(_mm256_cmpgt_epi32(vs, ss), ones);      /* v <= s */
+    case 4: return _mm256_cmpgt_epi32(vs, ss);                              /* v >  s */
+    case 5: return _mm256_xor_si256(_mm256_cmpeq_epi32(vs, ss), ones);      /* v != s */
+    case 6: return _mm256_xor_si256(_mm256_cmpgt_epi32(ss, vs), ones);      /* v >= s */
+    default: return ones;                                                   /* always */
+    }
+}
+
 /* One group of 8 fragments of the depth test; `lanes` marks the fragments that exist (all of them but
  * in a span's last, partial group), whose depth values are loaded and stored with lane masks so that
  * nothing outside the span's row is touched.  Returns the surviving lanes. */
@@ -97,27 +122,10 @@ AVX2_FN static inline __attribute__((always_inline)) __m256i depth_group8(unsign
                                                                            const uint8_t *live, __m256i lanes,
                                                                            bool partial)
 {
-    const __m256i sign = _mm256_set1_epi32((int)0x80000000u), ones = _mm256_set1_epi32(-1);
-    const __m256 zf = _mm256_loadu_ps(z);   /* scratch: readable up to SPAN_MAX */
-    const __m256i v = z16 ? _mm256_and_si256(_mm256_castps_si256(_mm256_add_ps(
-                                                 _mm256_mul_ps(zf, _mm256_set1_ps(65535.0f / 65536.0f)),
-                                                 _mm256_set1_ps(128.0f))),
-                                             _mm256_set1_epi32(0xffff))
-                          : _mm256_cvtps_epi32(_mm256_mul_ps(zf, _mm256_set1_ps(16777215.0f)));
+    const __m256i v = depth_value8(z16, _mm256_loadu_ps(z));   /* z is scratch: readable up to SPAN_MAX */
     const __m256i s = partial ? _mm256_maskload_epi32((const int *)(const void *)zrow, lanes)
                               : _mm256_loadu_si256((const __m256i *)(const void *)zrow);
-    /* unsigned compares as signed ones on sign-flipped values */
-    const __m256i vs = _mm256_xor_si256(v, sign), ss = _mm256_xor_si256(s, sign);
-    __m256i pass;
-    switch (func) {
-    case 1: pass = _mm256_cmpgt_epi32(ss, vs); break;                              /* v <  s */
-    case 2: pass = _mm256_cmpeq_epi32(vs, ss); break;                              /* v == s */
-    case 3: pass = _mm256_xor_si256(_mm256_cmpgt_epi32(vs, ss), ones); break;      /* v <= s */
-    case 4: pass = _mm256_cmpgt_epi32(vs, ss); break;                              /* v >  s */
-    case 5: pass = _mm256_xor_si256(_mm256_cmpeq_epi32(vs, ss), ones); break;      /* v != s */
-    case 6: pass = _mm256_xor_si256(_mm256_cmpgt_epi32(ss, vs), ones); break;      /* v >= s */
-    default: pass = ones; break;                                                   /* always */
-    }
+    __m256i pass = depth_pass8(func, v, s);
     pass = _mm256_and_si256(_mm256_and_si256(pass, live_mask8(live)), lanes);
     if (zwrite) {
         const __m256i out = _mm256_blendv_epi8(s, v, pass);
@@ -184,20 +192,128 @@ AVX2_FN int span_depth_test_avx2(unsigned func, bool z16, bool zwrite, const flo
 /* Eight pixels: each channel min(c, 1) * 255 rounded to nearest even, packed with saturation (values not
  * > 0 become 0), as unorm8_4 in span_simd.c.  The packs work within each 128-bit half, which therefore
  * holds pixels 0-3 and 4-7 in the SSE2 version's layout. */
-AVX2_FN static inline __m256i unorm8_8(const float *c)
+AVX2_FN static inline __m256i unorm8_8v(__m256 c)
 {
-    const __m256 t = _mm256_mul_ps(_mm256_min_ps(_mm256_loadu_ps(c), _mm256_set1_ps(1.0f)), _mm256_set1_ps(255.0f));
-    return _mm256_cvtps_epi32(t);
+    return _mm256_cvtps_epi32(_mm256_mul_ps(_mm256_min_ps(c, _mm256_set1_ps(1.0f)), _mm256_set1_ps(255.0f)));
+}
+
+/* Eight pixels' RGBA8 bytes, in order, from the four channels' unorm8 values. */
+AVX2_FN static inline __m256i pack_rgba8_8(__m256i r, __m256i g, __m256i b, __m256i a)
+{
+    const __m256i rg = _mm256_packs_epi32(r, g);   /* per half: r0..3 g0..3 */
+    const __m256i ba = _mm256_packs_epi32(b, a);
+    const __m256i p = _mm256_packus_epi16(rg, ba); /* r g b a x4, per half */
+    const __m256i t = _mm256_unpacklo_epi8(p, _mm256_srli_si256(p, 8));
+    return _mm256_unpacklo_epi8(t, _mm256_srli_si256(t, 8));
 }
 
 AVX2_FN void span_to_rgba8_avx2(const float *r, const float *g, const float *b, const float *a, int n, uint8_t *out)
 {
-    for (int i = 0; i < n; i += 8) {
-        const __m256i rg = _mm256_packs_epi32(unorm8_8(r + i), unorm8_8(g + i));   /* per half: r0..3 g0..3 */
-        const __m256i ba = _mm256_packs_epi32(unorm8_8(b + i), unorm8_8(a + i));
-        const __m256i p = _mm256_packus_epi16(rg, ba);                             /* r g b a x4, per half */
-        const __m256i t = _mm256_unpacklo_epi8(p, _mm256_srli_si256(p, 8));
-        _mm256_storeu_si256((__m256i *)(out + 4 * i), _mm256_unpacklo_epi8(t, _mm256_srli_si256(t, 8)));
+    for (int i = 0; i < n; i += 8)
+        _mm256_storeu_si256((__m256i *)(out + 4 * i),
+                            pack_rgba8_8(unorm8_8v(_mm256_loadu_ps(r + i)), unorm8_8v(_mm256_loadu_ps(g + i)),
+                                         unorm8_8v(_mm256_loadu_ps(b + i)), unorm8_8v(_mm256_loadu_ps(a + i))));
+}
+
+/* The direct path's kernel (span_kernels.h).  Each group of 8 fragments goes from z to the stored pixel
+ * in registers; a run's last, partial group loads and stores with lane masks, touching exactly the run's
+ * depth values and pixels; a group whose fragments all fail the depth test ends there.  direct_runs8 is
+ * instantiated per depth function (0: no depth test) and colour kind, so that neither is a branch inside
+ * the loop:
+ *   COLOR_SMOOTH: every channel interpolated; COLOR_FLAT: every channel constant, so the packed pixel is
+ *   computed once (1/w is not needed); COLOR_MIXED: interpolated, then the constant channels selected. */
+enum { COLOR_SMOOTH, COLOR_FLAT, COLOR_MIXED };
+
+AVX2_FN static inline __attribute__((always_inline)) void direct_runs8(const struct span_direct *d,
+                                                                        const struct span_run *runs, int nruns,
+                                                                        uint32_t *depth, uint8_t *color,
+                                                                        int stride, unsigned func, int kind)
+{
+    const __m256 one = _mm256_set1_ps(1.0f), zero = _mm256_setzero_ps();
+    const __m256 za0 = _mm256_set1_ps(d->z.a0), zdx = _mm256_set1_ps(d->z.dadx), voff = _mm256_set1_ps(d->off);
+    const __m256 wa0 = _mm256_set1_ps(d->w.a0), wdx = _mm256_set1_ps(d->w.dadx);
+    const __m256i lane_index = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7), all = _mm256_set1_epi32(-1);
+    __m256 ca0[4], cdx[4], cval[4], cmask[4];
+    __m256i ucst[4];
+    for (int ch = 0; ch < 4; ch++) {
+        ca0[ch] = _mm256_set1_ps(d->c[ch].a0);
+        cdx[ch] = _mm256_set1_ps(d->c[ch].dadx);
+        cval[ch] = _mm256_set1_ps(d->value[ch]);
+        cmask[ch] = _mm256_castsi256_ps(d->constant[ch] ? all : _mm256_setzero_si256());
+        ucst[ch] = unorm8_8v(cval[ch]);
+    }
+    const __m256i flat_px = pack_rgba8_8(ucst[0], ucst[1], ucst[2], ucst[3]);
+    for (int r = 0; r < nruns; r++) {
+        const float fy = (float)runs[r].y;
+        const int x0 = runs[r].x0, n = runs[r].n;
+        const size_t base = (size_t)runs[r].y * (size_t)stride + (size_t)x0;
+        const __m256 zdy = _mm256_set1_ps(d->z.dady * fy), wdy = _mm256_set1_ps(d->w.dady * fy);
+        __m256 cdy[4];
+        for (int ch = 0; ch < 4; ch++)
+            cdy[ch] = _mm256_set1_ps(d->c[ch].dady * fy);
+        for (int i = 0; i < n; i += 8) {
+            const bool partial = n - i < 8;
+            const __m256i lanes = partial ? _mm256_cmpgt_epi32(_mm256_set1_epi32(n - i), lane_index) : all;
+            const __m256 fx = lane_x8(x0 + i);
+            __m256i pass = lanes;
+            if (func != 0) {
+                __m256 zf = _mm256_add_ps(zdy, _mm256_add_ps(_mm256_mul_ps(zdx, fx), za0));
+                if (d->offset)
+                    zf = _mm256_add_ps(zf, voff);
+                const __m256i v = depth_value8(d->z16, _mm256_min_ps(_mm256_max_ps(zf, zero), one));
+                int *zp = (int *)(void *)(depth + base + i);
+                const __m256i s = partial ? _mm256_maskload_epi32(zp, lanes) : _mm256_loadu_si256((const __m256i *)(void *)zp);
+                pass = _mm256_and_si256(depth_pass8(func, v, s), lanes);
+                if (_mm256_testz_si256(pass, pass))
+                    continue;
+                if (d->zwrite)
+                    _mm256_maskstore_epi32(zp, pass, v);
+            }
+            __m256i px;
+            if (kind == COLOR_FLAT) {
+                px = flat_px;
+            } else {
+                const __m256 rw = _mm256_div_ps(one, _mm256_add_ps(wdy, _mm256_add_ps(_mm256_mul_ps(wdx, fx), wa0)));
+                __m256i u[4];
+                for (int ch = 0; ch < 4; ch++) {
+                    __m256 c = _mm256_mul_ps(_mm256_add_ps(cdy[ch], _mm256_add_ps(_mm256_mul_ps(cdx[ch], fx), ca0[ch])), rw);
+                    if (kind == COLOR_MIXED)
+                        c = _mm256_blendv_ps(c, cval[ch], cmask[ch]);
+                    u[ch] = unorm8_8v(c);
+                }
+                px = pack_rgba8_8(u[0], u[1], u[2], u[3]);
+            }
+            uint8_t *cp = color + 4 * (base + (size_t)i);
+            if (!partial && _mm256_movemask_ps(_mm256_castsi256_ps(pass)) == 0xff)
+                _mm256_storeu_si256((__m256i *)(void *)cp, px);
+            else
+                _mm256_maskstore_epi32((int *)(void *)cp, pass, px);
+        }
+    }
+}
+
+#define DIRECT_KIND_CASES(f)                                                                                   \
+    switch (kind) {                                                                                           \
+    case COLOR_SMOOTH: direct_runs8(d, runs, nruns, depth, color, stride, f, COLOR_SMOOTH); return;           \
+    case COLOR_FLAT: direct_runs8(d, runs, nruns, depth, color, stride, f, COLOR_FLAT); return;               \
+    default: direct_runs8(d, runs, nruns, depth, color, stride, f, COLOR_MIXED); return;                      \
+    }
+
+AVX2_FN void span_direct_rgba8_avx2(const struct span_direct *d, const struct span_run *runs, int nruns,
+                                    uint32_t *depth, uint8_t *color, int stride)
+{
+    const int nconst = d->constant[0] + d->constant[1] + d->constant[2] + d->constant[3];
+    const int kind = nconst == 0 ? COLOR_SMOOTH : nconst == 4 ? COLOR_FLAT : COLOR_MIXED;
+    switch (d->depth ? d->func & 7u : 8u) {
+    case 0: return;   /* GL_NEVER */
+    case 1: DIRECT_KIND_CASES(1)
+    case 2: DIRECT_KIND_CASES(2)
+    case 3: DIRECT_KIND_CASES(3)
+    case 4: DIRECT_KIND_CASES(4)
+    case 5: DIRECT_KIND_CASES(5)
+    case 6: DIRECT_KIND_CASES(6)
+    case 7: DIRECT_KIND_CASES(7)
+    default: DIRECT_KIND_CASES(0)   /* no depth test */
     }
 }
 

@@ -98,6 +98,20 @@ void span_fill_scalar(float v, int n, float *dst)
         dst[i] = v;
 }
 
+static inline bool depth_pass(unsigned func, uint32_t v, uint32_t stored)
+{
+    switch (func & 7u) {
+    case 0: return false;
+    case 1: return v < stored;
+    case 2: return v == stored;
+    case 3: return v <= stored;
+    case 4: return v > stored;
+    case 5: return v != stored;
+    case 6: return v >= stored;
+    default: return true;
+    }
+}
+
 /* One loop per depth function (the switch is outside the loop). */
 #define DEPTH_LOOP(OP)                                                                              \
     for (int i = 0; i < n; i++) {                                                                   \
@@ -162,6 +176,42 @@ void span_store_rgba8_scalar(const uint8_t *src, const uint8_t *live, int n, uin
     for (int i = 0; i < n; i++)
         if (live[i])
             memcpy(dst + 4 * i, src + 4 * i, 4);
+}
+
+static void direct_run_scalar(const struct span_direct *d, float fy, int x0, int n, uint32_t *zrow, uint8_t *crow)
+{
+    const float zdy = d->z.dady * fy, wdy = d->w.dady * fy;
+    float cdy[4];
+    for (int ch = 0; ch < 4; ch++)
+        cdy[ch] = d->c[ch].dady * fy;
+    for (int i = 0; i < n; i++) {
+        const float fx = (float)(x0 + i);
+        if (d->depth) {
+            float v = plane_at(d->z.a0, d->z.dadx, zdy, fx);
+            if (d->offset)
+                v = v + d->off;
+            v = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
+            const uint32_t zv = z_value(d->z16, v);
+            if (!depth_pass(d->func, zv, zrow[i]))
+                continue;
+            if (d->zwrite)
+                zrow[i] = zv;
+        }
+        const float rw = 1.0f / plane_at(d->w.a0, d->w.dadx, wdy, fx);
+        for (int ch = 0; ch < 4; ch++) {
+            const float c = d->constant[ch] ? d->value[ch] : plane_at(d->c[ch].a0, d->c[ch].dadx, cdy[ch], fx) * rw;
+            crow[4 * i + ch] = unorm8(c);
+        }
+    }
+}
+
+void span_direct_rgba8_scalar(const struct span_direct *d, const struct span_run *runs, int nruns, uint32_t *depth,
+                              uint8_t *color, int stride)
+{
+    for (int r = 0; r < nruns; r++) {
+        const size_t base = (size_t)runs[r].y * (size_t)stride + (size_t)runs[r].x0;
+        direct_run_scalar(d, (float)runs[r].y, runs[r].x0, runs[r].n, depth ? depth + base : NULL, color + 4 * base);
+    }
 }
 
 bool span_any_live(const uint8_t *live, int n)

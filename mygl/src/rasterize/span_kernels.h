@@ -30,6 +30,7 @@
 #define span_fill_avx2 span_fill_sse2
 #define span_depth_test_avx2 span_depth_test_sse2
 #define span_to_rgba8_avx2 span_to_rgba8_sse2
+#define span_direct_rgba8_avx2 span_direct_rgba8_sse2
 #endif
 #define span_store_rgba8_avx2 span_store_rgba8_sse2
 
@@ -76,6 +77,41 @@ void span_to_rgba8_avx2(const float *r, const float *g, const float *b, const fl
 /* dst pixel i = src pixel i (4 bytes) where live[i]. */
 void span_store_rgba8_scalar(const uint8_t *src, const uint8_t *live, int n, uint8_t *dst);
 void span_store_rgba8_sse2(const uint8_t *src, const uint8_t *live, int n, uint8_t *dst);
+
+/* The direct path: a primitive's runs written straight into an RGBA8 colour buffer, for draws whose
+ * fragment stages reduce to the depth test and a plain colour write (no texture, fog, colour sum,
+ * coverage, stipple, alpha, stencil or scissor test, blend, logic op, colour mask or occlusion query:
+ * fragment_direct_rgba8_ok decides).  A run is fragments x0 .. x0+n-1 of row y (y-down); its depth
+ * values are depth[y*stride + x] and its pixels color[4*(y*stride + x)].  Per fragment, with
+ * plane(p) = p.dady*fy + (p.dadx*fx + p.a0) at fx = x, fy = y, exactly as the kernels above compute it:
+ *   when depth: z = clamp01(plane(z) [+ off]), value as span_depth_test; a fragment failing `func`
+ *               (0..7 as there) is skipped; a passing one stores its value when zwrite;
+ *   rw = 1 / plane(w); colour channel ch = value[ch] when constant[ch], else plane(c[ch]) * rw;
+ *   the pixel = unorm8 of the four channels (span_to_rgba8).
+ * The bits are those of eval_z + depth_test + eval_rw + eval_attr/fill + to_rgba8 + store_rgba8 in
+ * sequence; the kernels touch exactly the runs' depth values and pixels, and one call shades many runs
+ * (all the rows of a small triangle), so the per-primitive set-up is paid once. */
+struct span_plane {
+    float a0, dadx, dady;
+};
+struct span_direct {
+    struct span_plane z, w, c[4];
+    bool constant[4];
+    float value[4];
+    bool offset;
+    float off;
+    bool depth, z16, zwrite;
+    unsigned func;
+};
+struct span_run {
+    int y, x0, n;
+};
+void span_direct_rgba8_scalar(const struct span_direct *d, const struct span_run *runs, int nruns, uint32_t *depth,
+                              uint8_t *color, int stride);
+void span_direct_rgba8_sse2(const struct span_direct *d, const struct span_run *runs, int nruns, uint32_t *depth,
+                            uint8_t *color, int stride);
+void span_direct_rgba8_avx2(const struct span_direct *d, const struct span_run *runs, int nruns, uint32_t *depth,
+                            uint8_t *color, int stride);
 
 /* Whether any live[i] is set, i < n. */
 bool span_any_live(const uint8_t *live, int n);

@@ -160,6 +160,8 @@ struct tri_shader {
     float value[VARY_COUNT];           /* the flat value */
     struct plane p[VARY_COUNT];
     signed char index[VARY_COUNT];     /* slot -> k, -1 if the slot is not active */
+    bool direct;                       /* spans go to span_direct_rgba8 (fragment_direct_rgba8_ok) */
+    struct span_direct dk;             /* its planes and depth state */
 };
 
 /* span->eval: a varying at any pixel, the same arithmetic as shade_run (for texture LOD). */
@@ -222,6 +224,38 @@ static void shade_run(struct gl_context *ctx, struct span *sp, const struct tri_
         sp->eval = NULL;   /* the evaluator points into this triangle's setup: never let it outlive it */
         sp->eval_data = NULL;
     }
+}
+
+static struct span_plane span_plane_of(const struct plane *p)
+{
+    const struct span_plane sp = { p->a0, p->dadx, p->dady };
+    return sp;
+}
+
+/* The direct kernel's copy of the planes it reads: z, 1/w and the four primary colour channels. */
+static void tri_direct_setup(const struct gl_context *ctx, struct tri_shader *ts)
+{
+    struct span_direct *d = &ts->dk;
+    d->z = span_plane_of(&ts->z);
+    d->w = span_plane_of(&ts->w);
+    for (int c = 0; c < 4; c++) {
+        const int k = ts->index[VARY_COLOR0 + c];
+        d->constant[c] = ts->constant[k];
+        if (d->constant[c]) {
+            const struct span_plane flat = { ts->value[k], 0.0f, 0.0f };   /* not read: keeps d defined */
+            d->value[c] = ts->value[k];
+            d->c[c] = flat;
+        } else {
+            d->value[c] = 0.0f;
+            d->c[c] = span_plane_of(&ts->p[k]);
+        }
+    }
+    d->offset = ts->offset;
+    d->off = ts->offset ? ts->off : 0.0f;
+    d->depth = ctx->fragment.depth_test && ctx->fb.depth;
+    d->z16 = ctx->fb.depth_bits == 16;
+    d->zwrite = ctx->fragment.depth_mask;
+    d->func = ctx->fragment.depth_func - GL_NEVER;
 }
 
 static bool is_front(const struct gl_context *ctx, bool ccw)
@@ -336,8 +370,43 @@ static void tri_job_row(void *data, int y, int x0, int x1)
     shade_run(r->job->ctx, r->sp, r->job->ts, r->job->front, y, x0, x1);
 }
 
+/* The direct path (fragment_direct_rgba8_ok): the runs of many rows go to one kernel call, so a small
+ * triangle pays the kernel's set-up once instead of once a row. */
+enum { TRI_RUN_BATCH = 64 };
+struct tri_direct_rows {
+    const struct tri_job *job;
+    int count;
+    struct span_run run[TRI_RUN_BATCH];
+};
+
+static void tri_direct_flush(struct tri_direct_rows *r)
+{
+    if (r->count == 0)
+        return;
+    const struct framebuffer *fb = &r->job->ctx->fb;
+    SPAN_KERNEL(span_direct_rgba8)(&r->job->ts->dk, r->run, r->count, fb->depth, fb->color, fb->width);
+    r->count = 0;
+}
+
+static void tri_direct_row(void *data, int y, int x0, int x1)
+{
+    struct tri_direct_rows *r = data;
+    const struct span_run run = { y, x0, x1 - x0 + 1 };
+    r->run[r->count++] = run;
+    if (r->count == TRI_RUN_BATCH)
+        tri_direct_flush(r);
+}
+
 static void tri_job_shade(const struct tri_job *t, struct span *sp, int64_t y0, int64_t y1)
 {
+    if (t->ts->direct) {
+        struct tri_direct_rows direct;
+        direct.job = t;
+        direct.count = 0;
+        covered_runs(t->g->e, t->g->px0, t->g->px1, y0, y1, tri_direct_row, &direct);
+        tri_direct_flush(&direct);
+        return;
+    }
     struct tri_job_rows rows = { t, sp };
     covered_runs(t->g->e, t->g->px0, t->g->px1, y0, y1, tri_job_row, &rows);
 }
@@ -438,6 +507,10 @@ void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const stru
             }
         }
     }
+
+    ts.direct = fragment_direct_rgba8_ok(ctx);
+    if (ts.direct)
+        tri_direct_setup(ctx, &ts);
 
     const struct tri_job job = { ctx, &ts, &g, front };
     struct raster_pool *pool = tri_pool(ctx, g.px1 - g.px0 + 1, g.py1 - g.py0 + 1);
