@@ -49,89 +49,100 @@ static int64_t floor_div(int64_t a, int64_t b)   /* b > 0 */
 
 /* One edge's bound on the covered pixels X of row Y, stepped exactly from row to row.  With
  * E(X) = k - dcdx*X, k = c + dcdy*Y:
- *   dcdx > 0: X <= floor((k - 1) / dcdx)          (an upper bound, kind +1)
- *   dcdx < 0: X >= floor(-k / -dcdx) + 1          (a lower bound, kind -1)
- *   dcdx = 0: all or nothing, as k > 0            (kind 0)
+ *   dcdx > 0: X <= floor((k - 1) / dcdx)          (an upper bound)
+ *   dcdx < 0: X >= floor(-k / -dcdx) + 1          (a lower bound)
+ *   dcdx = 0: all or nothing, as k > 0            (a range of rows, found once)
  * The quotient q and remainder r (0 <= r < d) of the numerator by the divisor d are kept; one row adds
  * dcdy (or -dcdy) to the numerator, i.e. dq = floor(step / d) to q and dr = step - dq*d to r, carrying
  * when r reaches d: the same integers as dividing on every row, without a division. */
-struct edge_step {
-    int kind;
-    int64_t q, r, d, dq, dr;   /* kind != 0 */
-    int64_t k, dk;             /* kind == 0 */
+struct edge_bound {
+    int64_t q, r, d, dq, dr;
 };
 
-static void edge_step_init(struct edge_step *s, const struct edge *e, int64_t y)
+static void edge_bound_init(struct edge_bound *b, int64_t num, int64_t step, int64_t d)
 {
-    const int64_t k = e->c + e->dcdy * y;
-    int64_t num, step;
-    if (e->dcdx > 0) {
-        s->kind = 1;
-        s->d = e->dcdx;
-        num = k - 1;
-        step = e->dcdy;
-    } else if (e->dcdx < 0) {
-        s->kind = -1;
-        s->d = -e->dcdx;
-        num = -k;
-        step = -e->dcdy;
-    } else {
-        s->kind = 0;
-        s->k = k;
-        s->dk = e->dcdy;
-        return;
-    }
-    s->q = floor_div(num, s->d);
-    s->r = num - s->q * s->d;
-    s->dq = floor_div(step, s->d);
-    s->dr = step - s->dq * s->d;
+    b->d = d;
+    b->q = floor_div(num, d);
+    b->r = num - b->q * d;
+    b->dq = floor_div(step, d);
+    b->dr = step - b->dq * d;
 }
 
-/* Narrow [*lo, *hi] to this edge's bound on the current row. */
-static inline void edge_step_bound(const struct edge_step *s, int64_t *lo, int64_t *hi)
+/* A bound that never narrows: q fixed at `q`. */
+static void edge_bound_fixed(struct edge_bound *b, int64_t q)
 {
-    if (s->kind > 0) {
-        if (s->q < *hi) *hi = s->q;
-    } else if (s->kind < 0) {
-        if (s->q + 1 > *lo) *lo = s->q + 1;
-    } else if (s->k <= 0) {
-        *lo = 1;
-        *hi = 0;
-    }
+    b->q = q;
+    b->r = 0;
+    b->d = 1;
+    b->dq = 0;
+    b->dr = 0;
 }
 
-static inline void edge_step_next(struct edge_step *s)
+static inline void edge_bound_next(struct edge_bound *b)
 {
-    if (s->kind == 0) {
-        s->k += s->dk;
-        return;
-    }
-    s->q += s->dq;
-    s->r += s->dr;
-    if (s->r >= s->d) {
-        s->r -= s->d;
-        s->q++;
-    }
+    b->q += b->dq;
+    b->r += b->dr;
+    const int64_t carry = b->r >= b->d;   /* 0 or 1: no branch on it */
+    b->q += carry;
+    b->r -= b->d & -carry;
 }
 
-/* Hand every covered run of rows y0..y1 (inside the box px0..px1) to fn(data, y, x0, x1).  The edge
- * bounds are exact integers, so starting the stepping at any row gives the runs that stepping there
- * from the first row gives (the rasterizer threads start at their own bands). */
-static inline void covered_runs(const struct edge e[3], int64_t px0, int64_t px1, int64_t y0, int64_t y1,
-                                void (*fn)(void *data, int y, int x0, int x1), void *data)
+static inline int64_t max64(int64_t a, int64_t b) { return a > b ? a : b; }
+static inline int64_t min64(int64_t a, int64_t b) { return a < b ? a : b; }
+
+/* Runs are produced in batches of at most TRI_RUN_BATCH rows. */
+enum { TRI_RUN_BATCH = 64 };
+
+/* The covered runs of rows y0..y1 (at most TRI_RUN_BATCH of them) inside the box px0..px1, into out;
+ * returns their number.  The edge bounds are exact integers, so starting the stepping at any row gives
+ * the runs that stepping there from the first row gives (batches and the rasterizer threads' bands
+ * start at their own rows).  Of the three edges' dcdx, which sum to zero, at most two are positive and
+ * at most two negative: two upper and two lower bounds (a missing one fixed at the box) cover every
+ * triangle with no branch on the edge kinds. */
+static int stepped_runs(const struct edge e[3], int64_t px0, int64_t px1, int64_t y0, int64_t y1,
+                        struct span_run *out)
 {
-    struct edge_step es[3];
-    for (int i = 0; i < 3; i++)
-        edge_step_init(&es[i], &e[i], y0);
-    for (int64_t y = y0; y <= y1; y++) {
-        int64_t lo = px0, hi = px1;
-        for (int i = 0; i < 3; i++) {
-            edge_step_bound(&es[i], &lo, &hi);
-            edge_step_next(&es[i]);
+    for (int i = 0; i < 3; i++) {
+        if (e[i].dcdx != 0)
+            continue;
+        /* k(y) = k0 + dcdy*t > 0 with t = y - y0 */
+        const int64_t k0 = e[i].c + e[i].dcdy * y0;
+        if (e[i].dcdy == 0) {
+            if (k0 <= 0)
+                return 0;
+        } else if (e[i].dcdy > 0) {
+            y0 = max64(y0, y0 + floor_div(-k0, e[i].dcdy) + 1);   /* t > -k0/dcdy */
+        } else {
+            y1 = min64(y1, y0 + floor_div(k0 - 1, -e[i].dcdy));   /* t < k0/-dcdy */
         }
-        if (lo <= hi)
-            fn(data, (int)y, (int)lo, (int)hi);
     }
+    struct edge_bound up[2], low[2];
+    int nup = 0, nlow = 0;
+    for (int i = 0; i < 3; i++) {
+        const int64_t k = e[i].c + e[i].dcdy * y0;
+        if (e[i].dcdx > 0)
+            edge_bound_init(&up[nup++], k - 1, e[i].dcdy, e[i].dcdx);
+        else if (e[i].dcdx < 0)
+            edge_bound_init(&low[nlow++], -k, -e[i].dcdy, -e[i].dcdx);
+    }
+    while (nup < 2)
+        edge_bound_fixed(&up[nup++], px1);
+    while (nlow < 2)
+        edge_bound_fixed(&low[nlow++], px0 - 1);
+    int n = 0;
+    for (int64_t y = y0; y <= y1; y++) {
+        const int64_t lo = max64(px0, max64(low[0].q, low[1].q) + 1);
+        const int64_t hi = min64(px1, min64(up[0].q, up[1].q));
+        if (lo <= hi) {
+            const struct span_run run = { (int)y, (int)lo, (int)(hi - lo + 1) };
+            out[n++] = run;
+        }
+        edge_bound_next(&up[0]);
+        edge_bound_next(&up[1]);
+        edge_bound_next(&low[0]);
+        edge_bound_next(&low[1]);
+    }
+    return n;
 }
 
 /* The shared part of every attribute plane of one triangle (lp_state_setup.c's arithmetic). */
@@ -273,6 +284,20 @@ struct tri_geometry {
     struct plane_basis basis;
 };
 
+
+/* The covered runs of rows y0..y1 of g, in batches of at most TRI_RUN_BATCH rows, to fn(data, runs, n). */
+static void tri_runs(const struct tri_geometry *g, int64_t y0, int64_t y1,
+                     void (*fn)(void *data, const struct span_run *runs, int n), void *data)
+{
+    struct span_run runs[TRI_RUN_BATCH];
+    for (int64_t b = y0; b <= y1; b += TRI_RUN_BATCH) {
+        const int64_t e = min64(y1, b + TRI_RUN_BATCH - 1);
+        const int n = stepped_runs(g->e, g->px0, g->px1, b, e, runs);
+        if (n)
+            fn(data, runs, n);
+    }
+}
+
 /* Snap the vertices and compute the signed fixed-point area; false if a position is out of range. */
 static bool tri_snap(struct tri_geometry *g, int64_t *area)
 {
@@ -344,71 +369,37 @@ static bool tri_finish(struct tri_geometry *g, int64_t area, bool first_provokin
     return true;
 }
 
-/* Hand every covered run of the triangle, row by row, to fn(data, y, x0, x1). */
-static void tri_rows(const struct tri_geometry *g, void (*fn)(void *data, int y, int x0, int x1), void *data)
-{
-    covered_runs(g->e, g->px0, g->px1, g->py0, g->py1, fn, data);
-}
-
 /* One triangle's rows after setup: what every worker needs to shade its share. */
 struct tri_job {
     struct gl_context *ctx;
     const struct tri_shader *ts;
     const struct tri_geometry *g;  /* edges and the bounding box, clipped to the framebuffer */
     bool front;
+    struct span *sp;               /* the shading thread's span (general path) */
 };
+
+/* The direct path (fragment_direct_rgba8_ok): a batch of runs goes to one kernel call, so a small
+ * triangle pays the kernel's set-up once instead of once a row. */
+static void tri_direct_runs(void *data, const struct span_run *runs, int n)
+{
+    const struct tri_job *t = data;
+    const struct framebuffer *fb = &t->ctx->fb;
+    SPAN_KERNEL(span_direct_rgba8)(&t->ts->dk, runs, n, fb->depth, fb->color, fb->width);
+}
+
+static void tri_general_runs(void *data, const struct span_run *runs, int n)
+{
+    const struct tri_job *t = data;
+    for (int r = 0; r < n; r++)
+        shade_run(t->ctx, t->sp, t->ts, t->front, runs[r].y, runs[r].x0, runs[r].x0 + runs[r].n - 1);
+}
 
 /* Shade rows y0..y1 of a job with span sp. */
-struct tri_job_rows {
-    const struct tri_job *job;
-    struct span *sp;
-};
-
-static void tri_job_row(void *data, int y, int x0, int x1)
-{
-    const struct tri_job_rows *r = data;
-    shade_run(r->job->ctx, r->sp, r->job->ts, r->job->front, y, x0, x1);
-}
-
-/* The direct path (fragment_direct_rgba8_ok): the runs of many rows go to one kernel call, so a small
- * triangle pays the kernel's set-up once instead of once a row. */
-enum { TRI_RUN_BATCH = 64 };
-struct tri_direct_rows {
-    const struct tri_job *job;
-    int count;
-    struct span_run run[TRI_RUN_BATCH];
-};
-
-static void tri_direct_flush(struct tri_direct_rows *r)
-{
-    if (r->count == 0)
-        return;
-    const struct framebuffer *fb = &r->job->ctx->fb;
-    SPAN_KERNEL(span_direct_rgba8)(&r->job->ts->dk, r->run, r->count, fb->depth, fb->color, fb->width);
-    r->count = 0;
-}
-
-static void tri_direct_row(void *data, int y, int x0, int x1)
-{
-    struct tri_direct_rows *r = data;
-    const struct span_run run = { y, x0, x1 - x0 + 1 };
-    r->run[r->count++] = run;
-    if (r->count == TRI_RUN_BATCH)
-        tri_direct_flush(r);
-}
-
 static void tri_job_shade(const struct tri_job *t, struct span *sp, int64_t y0, int64_t y1)
 {
-    if (t->ts->direct) {
-        struct tri_direct_rows direct;
-        direct.job = t;
-        direct.count = 0;
-        covered_runs(t->g->e, t->g->px0, t->g->px1, y0, y1, tri_direct_row, &direct);
-        tri_direct_flush(&direct);
-        return;
-    }
-    struct tri_job_rows rows = { t, sp };
-    covered_runs(t->g->e, t->g->px0, t->g->px1, y0, y1, tri_job_row, &rows);
+    struct tri_job own = *t;
+    own.sp = sp;
+    tri_runs(t->g, y0, y1, t->ts->direct ? tri_direct_runs : tri_general_runs, &own);
 }
 
 /* Rows are dealt out in bands of TRI_BAND_ROWS, band b to worker b % workers: each framebuffer row
@@ -512,12 +503,25 @@ void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const stru
     if (ts.direct)
         tri_direct_setup(ctx, &ts);
 
-    const struct tri_job job = { ctx, &ts, &g, front };
+    const struct tri_job job = { ctx, &ts, &g, front, NULL };
     struct raster_pool *pool = tri_pool(ctx, g.px1 - g.px0 + 1, g.py1 - g.py0 + 1);
     if (pool)
         raster_pool_run(pool, tri_job_worker, (void *)&job, ctx->span);
     else
         tri_job_shade(&job, ctx->span, g.py0, g.py1);
+}
+
+/* raster_triangle_cover's caller wants one call a row. */
+struct cover_rows {
+    void (*fn)(void *data, int y, int x0, int x1);
+    void *data;
+};
+
+static void cover_runs(void *data, const struct span_run *runs, int n)
+{
+    const struct cover_rows *c = data;
+    for (int r = 0; r < n; r++)
+        c->fn(c->data, runs[r].y, runs[r].x0, runs[r].x0 + runs[r].n - 1);
 }
 
 bool raster_triangle_cover(int fb_width, int fb_height, const struct vertex *v0, const struct vertex *v1,
@@ -534,6 +538,7 @@ bool raster_triangle_cover(int fb_width, int fb_height, const struct vertex *v0,
     const struct vertex *const *v = g.v;
     for (int k = 0; k < nslots; k++)
         plane_setup(&planes[k], &g.basis, v[0]->vary[slots[k]], v[1]->vary[slots[k]], v[2]->vary[slots[k]]);
-    tri_rows(&g, run, data);
+    struct cover_rows rows = { run, data };
+    tri_runs(&g, g.py0, g.py1, cover_runs, &rows);
     return true;
 }
