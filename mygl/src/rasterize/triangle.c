@@ -68,16 +68,6 @@ static void edge_bound_init(struct edge_bound *b, int64_t num, int64_t step, int
     b->dr = step - b->dq * d;
 }
 
-/* A bound that never narrows: q fixed at `q`. */
-static void edge_bound_fixed(struct edge_bound *b, int64_t q)
-{
-    b->q = q;
-    b->r = 0;
-    b->d = 1;
-    b->dq = 0;
-    b->dr = 0;
-}
-
 static inline void edge_bound_next(struct edge_bound *b)
 {
     b->q += b->dq;
@@ -90,6 +80,34 @@ static inline void edge_bound_next(struct edge_bound *b)
 static inline int64_t max64(int64_t a, int64_t b) { return a > b ? a : b; }
 static inline int64_t min64(int64_t a, int64_t b) { return a < b ? a : b; }
 
+/* The row loop of stepped_runs for nup upper and nlow lower bounds (constants at each call site, so
+ * the bounds are locals the compiler keeps in registers; an unused one is not stepped). */
+static inline __attribute__((always_inline)) int step_rows(struct edge_bound u0, struct edge_bound u1,
+                                                           struct edge_bound l0, struct edge_bound l1, int nup,
+                                                           int nlow, int64_t px0, int64_t px1, int64_t y0,
+                                                           int64_t y1, struct span_run *out)
+{
+    int n = 0;
+    for (int64_t y = y0; y <= y1; y++) {
+        int64_t lo = max64(px0, l0.q + 1), hi = min64(px1, u0.q);
+        if (nlow == 2)
+            lo = max64(lo, l1.q + 1);
+        if (nup == 2)
+            hi = min64(hi, u1.q);
+        if (lo <= hi) {
+            const struct span_run run = { (int)y, (int)lo, (int)(hi - lo + 1) };
+            out[n++] = run;
+        }
+        edge_bound_next(&u0);
+        edge_bound_next(&l0);
+        if (nup == 2)
+            edge_bound_next(&u1);
+        if (nlow == 2)
+            edge_bound_next(&l1);
+    }
+    return n;
+}
+
 /* Runs are produced in batches of at most TRI_RUN_BATCH rows. */
 enum { TRI_RUN_BATCH = 64 };
 
@@ -97,8 +115,8 @@ enum { TRI_RUN_BATCH = 64 };
  * returns their number.  The edge bounds are exact integers, so starting the stepping at any row gives
  * the runs that stepping there from the first row gives (batches and the rasterizer threads' bands
  * start at their own rows).  Of the three edges' dcdx, which sum to zero, at most two are positive and
- * at most two negative: two upper and two lower bounds (a missing one fixed at the box) cover every
- * triangle with no branch on the edge kinds. */
+ * at most two negative, and one is zero only when the other two have opposite signs: two upper bounds
+ * and one lower, one upper and two lower, or one of each. */
 static int stepped_runs(const struct edge e[3], int64_t px0, int64_t px1, int64_t y0, int64_t y1,
                         struct span_run *out)
 {
@@ -125,24 +143,11 @@ static int stepped_runs(const struct edge e[3], int64_t px0, int64_t px1, int64_
         else if (e[i].dcdx < 0)
             edge_bound_init(&low[nlow++], -k, -e[i].dcdy, -e[i].dcdx);
     }
-    while (nup < 2)
-        edge_bound_fixed(&up[nup++], px1);
-    while (nlow < 2)
-        edge_bound_fixed(&low[nlow++], px0 - 1);
-    int n = 0;
-    for (int64_t y = y0; y <= y1; y++) {
-        const int64_t lo = max64(px0, max64(low[0].q, low[1].q) + 1);
-        const int64_t hi = min64(px1, min64(up[0].q, up[1].q));
-        if (lo <= hi) {
-            const struct span_run run = { (int)y, (int)lo, (int)(hi - lo + 1) };
-            out[n++] = run;
-        }
-        edge_bound_next(&up[0]);
-        edge_bound_next(&up[1]);
-        edge_bound_next(&low[0]);
-        edge_bound_next(&low[1]);
-    }
-    return n;
+    if (nup == 2)
+        return step_rows(up[0], up[1], low[0], low[0], 2, 1, px0, px1, y0, y1, out);
+    if (nlow == 2)
+        return step_rows(up[0], up[0], low[0], low[1], 1, 2, px0, px1, y0, y1, out);
+    return step_rows(up[0], up[0], low[0], low[0], 1, 1, px0, px1, y0, y1, out);
 }
 
 /* The shared part of every attribute plane of one triangle (lp_state_setup.c's arithmetic). */
