@@ -19,6 +19,7 @@
 
 #include <math.h>
 #include <string.h>
+#include <wchar.h>
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -28,11 +29,18 @@ static float clampf01(float v)
     return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
 }
 
-/* n copies of a 32-bit value (memset when its bytes are equal, else 16-byte stores). */
+/* n copies of a 32-bit value (memset when its bytes are equal; else wmemset where wchar_t is 32 bits,
+ * as on glibc, whose wmemset uses the CPU's widest stores; else 16-byte stores). */
 static void fill32(uint32_t *p, uint32_t v, size_t n)
 {
     if ((v & 0xffu) * 0x01010101u == v) {
         memset(p, (int)(v & 0xffu), n * 4);
+        return;
+    }
+    if (sizeof(wchar_t) == sizeof(uint32_t)) {
+        wchar_t wv;
+        memcpy(&wv, &v, sizeof(wv));   /* the same 32 bits, whatever wchar_t's signedness */
+        wmemset((wchar_t *)(void *)p, wv, n);
         return;
     }
     size_t i = 0;

@@ -224,6 +224,17 @@ AVX2_FN void span_to_rgba8_avx2(const float *r, const float *g, const float *b, 
  *   computed once (1/w is not needed); COLOR_MIXED: interpolated, then the constant channels selected. */
 enum { COLOR_SMOOTH, COLOR_FLAT, COLOR_MIXED };
 
+/* One colour channel of eight fragments: plane * rw, or (COLOR_MIXED) the constant where cmask is set. */
+AVX2_FN static inline __attribute__((always_inline)) __m256i direct_channel8(__m256 dy, __m256 dx, __m256 a0, __m256 fx,
+                                                                              __m256 rw, int kind, __m256 value,
+                                                                              __m256 cmask)
+{
+    __m256 c = _mm256_mul_ps(_mm256_add_ps(dy, _mm256_add_ps(_mm256_mul_ps(dx, fx), a0)), rw);
+    if (kind == COLOR_MIXED)
+        c = _mm256_blendv_ps(c, value, cmask);
+    return unorm8_8v(c);
+}
+
 AVX2_FN static inline __attribute__((always_inline)) void direct_runs8(const struct span_direct *d,
                                                                         const struct span_run *runs, int nruns,
                                                                         uint32_t *depth, uint8_t *color,
@@ -248,9 +259,9 @@ AVX2_FN static inline __attribute__((always_inline)) void direct_runs8(const str
         const int x0 = runs[r].x0, n = runs[r].n;
         const size_t base = (size_t)runs[r].y * (size_t)stride + (size_t)x0;
         const __m256 zdy = _mm256_set1_ps(d->z.dady * fy), wdy = _mm256_set1_ps(d->w.dady * fy);
-        __m256 cdy[4];
-        for (int ch = 0; ch < 4; ch++)
-            cdy[ch] = _mm256_set1_ps(d->c[ch].dady * fy);
+        /* written out: a loop over the channels here kept the array in memory */
+        const __m256 cdy[4] = { _mm256_set1_ps(d->c[0].dady * fy), _mm256_set1_ps(d->c[1].dady * fy),
+                                _mm256_set1_ps(d->c[2].dady * fy), _mm256_set1_ps(d->c[3].dady * fy) };
         for (int i = 0; i < n; i += 8) {
             const bool partial = n - i < 8;
             const __m256i lanes = partial ? _mm256_cmpgt_epi32(_mm256_set1_epi32(n - i), lane_index) : all;
@@ -274,14 +285,10 @@ AVX2_FN static inline __attribute__((always_inline)) void direct_runs8(const str
                 px = flat_px;
             } else {
                 const __m256 rw = _mm256_div_ps(one, _mm256_add_ps(wdy, _mm256_add_ps(_mm256_mul_ps(wdx, fx), wa0)));
-                __m256i u[4];
-                for (int ch = 0; ch < 4; ch++) {
-                    __m256 c = _mm256_mul_ps(_mm256_add_ps(cdy[ch], _mm256_add_ps(_mm256_mul_ps(cdx[ch], fx), ca0[ch])), rw);
-                    if (kind == COLOR_MIXED)
-                        c = _mm256_blendv_ps(c, cval[ch], cmask[ch]);
-                    u[ch] = unorm8_8v(c);
-                }
-                px = pack_rgba8_8(u[0], u[1], u[2], u[3]);
+                px = pack_rgba8_8(direct_channel8(cdy[0], cdx[0], ca0[0], fx, rw, kind, cval[0], cmask[0]),
+                                  direct_channel8(cdy[1], cdx[1], ca0[1], fx, rw, kind, cval[1], cmask[1]),
+                                  direct_channel8(cdy[2], cdx[2], ca0[2], fx, rw, kind, cval[2], cmask[2]),
+                                  direct_channel8(cdy[3], cdx[3], ca0[3], fx, rw, kind, cval[3], cmask[3]));
             }
             uint8_t *cp = color + 4 * (base + (size_t)i);
             if (!partial && _mm256_movemask_ps(_mm256_castsi256_ps(pass)) == 0xff)
