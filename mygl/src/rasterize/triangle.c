@@ -56,14 +56,14 @@ static int64_t floor_div(int64_t a, int64_t b)   /* b > 0 */
  * dcdy (or -dcdy) to the numerator, i.e. dq = floor(step / d) to q and dr = step - dq*d to r, carrying
  * when r reaches d: the same integers as dividing on every row, without a division. */
 struct edge_bound {
-    int64_t q, r, d, dq, dr;
+    int64_t q, r, d, dq, dr;   /* r is kept as remainder - d, in [-d, 0): a carry is r >= 0 */
 };
 
 static void edge_bound_init(struct edge_bound *b, int64_t num, int64_t step, int64_t d)
 {
     b->d = d;
     b->q = floor_div(num, d);
-    b->r = num - b->q * d;
+    b->r = num - b->q * d - d;
     b->dq = floor_div(step, d);
     b->dr = step - b->dq * d;
 }
@@ -72,9 +72,9 @@ static inline void edge_bound_next(struct edge_bound *b)
 {
     b->q += b->dq;
     b->r += b->dr;
-    const int64_t carry = b->r >= b->d;   /* 0 or 1: no branch on it */
-    b->q += carry;
-    b->r -= b->d & -carry;
+    const int64_t carry = -(int64_t)(b->r >= 0);   /* all ones when r >= 0, else 0: no branch */
+    b->q -= carry;
+    b->r -= b->d & carry;
 }
 
 static inline int64_t max64(int64_t a, int64_t b) { return a > b ? a : b; }
@@ -94,10 +94,11 @@ static inline __attribute__((always_inline)) int step_rows(struct edge_bound u0,
             lo = max64(lo, l1.q + 1);
         if (nup == 2)
             hi = min64(hi, u1.q);
-        if (lo <= hi) {
-            const struct span_run run = { (int)y, (int)lo, (int)(hi - lo + 1) };
-            out[n++] = run;
-        }
+        /* written always, kept when not empty (out has room for a run per row) */
+        out[n].y = (int)y;
+        out[n].x0 = (int)lo;
+        out[n].n = (int)(hi - lo + 1);
+        n += lo <= hi;
         edge_bound_next(&u0);
         edge_bound_next(&l0);
         if (nup == 2)
@@ -248,22 +249,42 @@ static struct span_plane span_plane_of(const struct plane *p)
     return sp;
 }
 
-/* The direct kernel's copy of the planes it reads: z, 1/w and the four primary colour channels. */
-static void tri_direct_setup(const struct gl_context *ctx, struct tri_shader *ts)
+/* Flat colours, and varyings that are a uniform for the draw (draw.h), are constant. */
+static inline bool tri_varying_constant(const struct gl_context *ctx, bool flat, int group)
+{
+    return (flat && (group == 0 || group == 1)) || (ctx->draw.uniform_vary_mask & (1u << group));
+}
+
+/* A varying's plane, premultiplied by 1/w. */
+static inline void tri_varying_plane(struct plane *p, const struct plane_basis *basis, const struct vertex *const *v,
+                                     int src)
+{
+    plane_setup(p, basis, v[0]->vary[src] * v[0]->win[3], v[1]->vary[src] * v[1]->win[3],
+                v[2]->vary[src] * v[2]->win[3]);
+}
+
+/* The direct kernel's planes: z, 1/w (already in ts) and the four primary colour channels, the same
+ * values the general setup gives those slots. */
+static void tri_direct_setup(const struct gl_context *ctx, struct tri_shader *ts, const struct vertex *const *v,
+                             const struct plane_basis *basis, const struct vertex *provoking, int color_offset,
+                             bool flat)
 {
     struct span_direct *d = &ts->dk;
     d->z = span_plane_of(&ts->z);
     d->w = span_plane_of(&ts->w);
+    const bool constant = tri_varying_constant(ctx, flat, 0);
     for (int c = 0; c < 4; c++) {
-        const int k = ts->index[VARY_COLOR0 + c];
-        d->constant[c] = ts->constant[k];
-        if (d->constant[c]) {
-            const struct span_plane flat = { ts->value[k], 0.0f, 0.0f };   /* not read: keeps d defined */
-            d->value[c] = ts->value[k];
-            d->c[c] = flat;
+        const int src = VARY_COLOR0 + c + color_offset;
+        d->constant[c] = constant;
+        if (constant) {
+            const struct span_plane fixed = { provoking->vary[src], 0.0f, 0.0f };   /* not read: keeps d defined */
+            d->value[c] = provoking->vary[src];
+            d->c[c] = fixed;
         } else {
+            struct plane p;
+            tri_varying_plane(&p, basis, v, src);
             d->value[c] = 0.0f;
-            d->c[c] = span_plane_of(&ts->p[k]);
+            d->c[c] = span_plane_of(&p);
         }
     }
     d->offset = ts->offset;
@@ -480,33 +501,31 @@ void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const stru
     /* Two-sided lighting: a back-facing triangle reads its colours from the back slots. */
     const bool flat = ctx->polygon.shade_model == GL_FLAT;
     const int color_offset = (ctx->draw.two_sided && !front) ? VARY_BCOLOR0 - VARY_COLOR0 : 0;
-    ts.count = 0;
-    for (int slot = 0; slot < VARY_COUNT; slot++)
-        ts.index[slot] = -1;
-    for (unsigned mask = ctx->draw.vary_mask & ~(VARYMASK_BCOLOR0 | VARYMASK_BCOLOR1); mask; mask &= mask - 1) {
-        const int group = __builtin_ctz(mask);
-        const bool is_color = group == 0 || group == 1;
-        const int width = group == 4 ? 1 : 4;   /* the fog group has a single float */
-        for (int c = 0; c < width; c++) {
-            const int slot = group * 4 + c;
-            const int src = is_color ? slot + color_offset : slot;
-            const int k = ts.count++;
-            ts.dst[k] = (unsigned char)slot;
-            ts.index[slot] = (signed char)k;
-            /* Flat colours, and varyings that are a uniform for the draw (draw.h), are constant. */
-            ts.constant[k] = (flat && is_color) || (ctx->draw.uniform_vary_mask & (1u << group));
-            if (ts.constant[k]) {
-                ts.value[k] = provoking->vary[src];
-            } else {
-                plane_setup(&ts.p[k], &basis, v[0]->vary[src] * v[0]->win[3], v[1]->vary[src] * v[1]->win[3],
-                            v[2]->vary[src] * v[2]->win[3]);
+    ts.direct = fragment_direct_rgba8_ok(ctx);
+    if (ts.direct) {
+        tri_direct_setup(ctx, &ts, v, &basis, provoking, color_offset, flat);
+    } else {
+        ts.count = 0;
+        for (int slot = 0; slot < VARY_COUNT; slot++)
+            ts.index[slot] = -1;
+        for (unsigned mask = ctx->draw.vary_mask & ~(VARYMASK_BCOLOR0 | VARYMASK_BCOLOR1); mask; mask &= mask - 1) {
+            const int group = __builtin_ctz(mask);
+            const bool is_color = group == 0 || group == 1;
+            const int width = group == 4 ? 1 : 4;   /* the fog group has a single float */
+            for (int c = 0; c < width; c++) {
+                const int slot = group * 4 + c;
+                const int src = is_color ? slot + color_offset : slot;
+                const int k = ts.count++;
+                ts.dst[k] = (unsigned char)slot;
+                ts.index[slot] = (signed char)k;
+                ts.constant[k] = tri_varying_constant(ctx, flat, group);
+                if (ts.constant[k])
+                    ts.value[k] = provoking->vary[src];
+                else
+                    tri_varying_plane(&ts.p[k], &basis, v, src);
             }
         }
     }
-
-    ts.direct = fragment_direct_rgba8_ok(ctx);
-    if (ts.direct)
-        tri_direct_setup(ctx, &ts);
 
     const struct tri_job job = { ctx, &ts, &g, front, NULL };
     struct raster_pool *pool = tri_pool(ctx, g.px1 - g.px0 + 1, g.py1 - g.py0 + 1);
