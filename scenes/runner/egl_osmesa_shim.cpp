@@ -10,6 +10,9 @@
 //   fbo                a framebuffer object on a surfaceless context: a user FBO, not y-flipped and with
 //                      bottom_edge_rule 0, so pixel centres exactly on a horizontal edge can go the other way.
 //
+// Depth/stencil: OSMesa's sizes, plus a stand-in Z16 buffer for a context without either, which keeps
+// llvmpipe out of its linear mode (guard-band clipping) as OSMesa's buffer does (depth_stencil_sizes).
+//
 // The picture is read back at the runner's glFinish by a second context with default state (sharing
 // objects with the scene's context), so no state the scene left behind (pixel transfer, pack state, read
 // buffer) affects the readback.  OSMesa's buffer layouts (RGBA, BGRA, ARGB, RGB; bottom row first) are
@@ -100,13 +103,28 @@ bool init_display()
 }
 
 // OSMesa's depth/stencil choice (osmesa.c): stencil forces Z24S8; else >16 bits Z24, 1..16 Z16.
-void depth_stencil_sizes(const osmesa_context &c, int &depth, int &stencil)
+void osmesa_depth_stencil_sizes(const osmesa_context &c, int &depth, int &stencil)
 {
     stencil = c.stencil > 0 ? 8 : 0;
     depth = c.depth <= 0 && !stencil ? 0 : (c.depth > 16 || stencil ? 24 : 16);
 }
 
-// A pbuffer config with exactly 8-bit RGB, 8 or 0 alpha, and the depth/stencil sizes OSMesa would use.
+// The depth/stencil sizes of the EGL framebuffer: OSMesa's, except that a context without depth and
+// stencil gets a stand-in Z16 buffer.  llvmpipe (lp_state_derived.c, check_linear_rasterizer) turns on
+// its "linear" mode for a framebuffer with no depth/stencil buffer and one single-sampled
+// PIPE_TEXTURE_2D B8G8R8A8/B8G8R8X8 colour buffer -- the EGL pbuffer -- and linear mode gives the draw
+// module a guard band (draw_set_driver_clipping), so points, lines and polygons at the viewport edge
+// are not clipped there.  OSMesa's colour buffer is a PIPE_TEXTURE_RECT (osmesa.c,
+// osmesa_st_framebuffer_validate), so OSMesa never runs linear mode.  A bound depth buffer turns it off
+// and changes nothing else while the depth test stays disabled (see egl_shim_Finish for the check).
+void depth_stencil_sizes(const osmesa_context &c, int &depth, int &stencil)
+{
+    osmesa_depth_stencil_sizes(c, depth, stencil);
+    if (!depth && !stencil)
+        depth = 16;
+}
+
+// A pbuffer config with exactly 8-bit RGB, 8 or 0 alpha, and the depth/stencil sizes of depth_stencil_sizes.
 EGLConfig choose_config(const osmesa_context &c, bool pbuffer)
 {
     int depth, stencil;
@@ -274,6 +292,14 @@ extern "C" void egl_shim_Finish(void)
     osmesa_context *c = g_current;
     if (!c)
         return;
+    int depth, stencil;
+    osmesa_depth_stencil_sizes(*c, depth, stencil);
+    if (!depth && glIsEnabled(GL_DEPTH_TEST)) {
+        // OSMesa skips the depth test without depth bits; here the stand-in depth buffer would take it.
+        std::fprintf(stderr, "scene-runner-egl: GL_DEPTH_TEST is enabled in a context without depth bits; "
+                             "the EGL stand-in depth buffer (see depth_stencil_sizes) would test it\n");
+        std::exit(1);
+    }
     std::vector<unsigned char> rgba(size_t(c->width) * size_t(c->height) * 4);
     if (!eglMakeCurrent(g_display, c->surface, c->surface, c->reader)) {
         shim_error("eglMakeCurrent(reader) failed");
