@@ -64,6 +64,14 @@ if(TARGET scene-runner-mygl AND TARGET mygl-compare)
               -P ${CMAKE_CURRENT_SOURCE_DIR}/check_scene.cmake)
     set_tests_properties(scene_scalar_${_name} PROPERTIES ENVIRONMENT "${_env};MYGL_SIMD=0;MYGL_NUM_THREADS=1"
                          LABELS "scenes;mygl;scalar")
+    # And on the AVX2 kernels (MYGL_SIMD=avx2): on a CPU with AVX-512 the default is the 16-lane direct
+    # kernel, so the 8-lane one would otherwise go untested there; two threads.
+    add_test(NAME scene_avx2_${_name}
+      COMMAND ${CMAKE_COMMAND} -DRUNNER=$<TARGET_FILE:scene-runner-mygl> -DCOMPARE=$<TARGET_FILE:mygl-compare>
+              -DSCENE=${_name} -DREFERENCE=${_refs}/${_name}.png -DOUTDIR=${_out}/mygl-avx2
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/check_scene.cmake)
+    set_tests_properties(scene_avx2_${_name} PROPERTIES ENVIRONMENT "${_env};MYGL_SIMD=avx2;MYGL_NUM_THREADS=2"
+                         LABELS "scenes;mygl;avx2")
   endforeach()
   # The buffer-type axis: the scenes of scenes/buffer_type_scenes.txt in GL_UNSIGNED_SHORT and GL_FLOAT
   # buffers, compared exactly with reference_images/ushort/<name>.png and reference_images/float/<name>.exr.

@@ -1,6 +1,6 @@
-/* simd_kernels: every SIMD span kernel (and the direct kernel, also against the separate kernels in
- * sequence) (SSE2, and AVX2 where the CPU has it) must give the scalar
- * reference's bits, on random inputs mixed with special values (0, -0, 1, values just around 1 and
+/* simd_kernels: every SIMD span kernel (SSE2, AVX2 where the CPU has it, and the direct kernel's AVX-512
+ * version where it has that; the direct kernels also against the separate kernels in sequence) must give
+ * the scalar reference's bits, on random inputs mixed with special values (0, -0, 1, values just around 1 and
  * 0.5/255 steps, huge, inf, NaN), every span length 0..SPAN_MAX and every depth function and format. */
 #include "rasterize/span_kernels.h"
 
@@ -245,6 +245,12 @@ int main(void)
         checks += compare(&avx2) + compare_direct(&avx2);
     else
         printf("this CPU has no AVX2: only the SSE2 kernels were compared\n");
+    /* The 16-lane direct kernel (span_avx512.c) likewise, where the CPU has AVX-512F. */
+    static const struct kernels avx512 = { "avx512", NULL, NULL, NULL, NULL, NULL, NULL, NULL, span_direct_rgba8_avx512 };
+    if (span_cpu_has_avx512())
+        checks += compare_direct(&avx512);
+    else
+        printf("this CPU has no AVX-512F: the 16-lane direct kernel was not compared\n");
     printf("%ld kernel comparisons, %d mismatches\n", checks, failures);
     return failures != 0;
 }

@@ -9,6 +9,7 @@
  * against the scalar reference.
  */
 #include "rasterize/span_kernels.h"
+#include "rasterize/span_direct_dispatch.h"
 
 #include <string.h>
 
@@ -218,19 +219,15 @@ AVX2_FN void span_to_rgba8_avx2(const float *r, const float *g, const float *b, 
 /* The direct path's kernel (span_kernels.h).  Each group of 8 fragments goes from z to the stored pixel
  * in registers; a run's last, partial group loads and stores with lane masks, touching exactly the run's
  * depth values and pixels; a group whose fragments all fail the depth test ends there.  direct_runs8 is
- * instantiated per depth function (0: no depth test) and colour kind, so that neither is a branch inside
- * the loop:
- *   COLOR_SMOOTH: every channel interpolated; COLOR_FLAT: every channel constant, so the packed pixel is
- *   computed once (1/w is not needed); COLOR_MIXED: interpolated, then the constant channels selected. */
-enum { COLOR_SMOOTH, COLOR_FLAT, COLOR_MIXED };
+ * instantiated per depth function and colour kind (span_direct_dispatch.h). */
 
-/* One colour channel of eight fragments: plane * rw, or (COLOR_MIXED) the constant where cmask is set. */
+/* One colour channel of eight fragments: plane * rw, or (SPAN_COLOR_MIXED) the constant where cmask is set. */
 AVX2_FN static inline __attribute__((always_inline)) __m256i direct_channel8(__m256 dy, __m256 dx, __m256 a0, __m256 fx,
                                                                               __m256 rw, int kind, __m256 value,
                                                                               __m256 cmask)
 {
     __m256 c = _mm256_mul_ps(_mm256_add_ps(dy, _mm256_add_ps(_mm256_mul_ps(dx, fx), a0)), rw);
-    if (kind == COLOR_MIXED)
+    if (kind == SPAN_COLOR_MIXED)
         c = _mm256_blendv_ps(c, value, cmask);
     return unorm8_8v(c);
 }
@@ -281,7 +278,7 @@ AVX2_FN static inline __attribute__((always_inline)) void direct_runs8(const str
                     _mm256_maskstore_epi32(zp, pass, v);
             }
             __m256i px;
-            if (kind == COLOR_FLAT) {
+            if (kind == SPAN_COLOR_FLAT) {
                 px = flat_px;
             } else {
                 const __m256 rw = _mm256_div_ps(one, _mm256_add_ps(wdy, _mm256_add_ps(_mm256_mul_ps(wdx, fx), wa0)));
@@ -299,29 +296,12 @@ AVX2_FN static inline __attribute__((always_inline)) void direct_runs8(const str
     }
 }
 
-#define DIRECT_KIND_CASES(f)                                                                                   \
-    switch (kind) {                                                                                           \
-    case COLOR_SMOOTH: direct_runs8(d, runs, nruns, depth, color, stride, f, COLOR_SMOOTH); return;           \
-    case COLOR_FLAT: direct_runs8(d, runs, nruns, depth, color, stride, f, COLOR_FLAT); return;               \
-    default: direct_runs8(d, runs, nruns, depth, color, stride, f, COLOR_MIXED); return;                      \
-    }
+#define DIRECT_RUN(f, kind) direct_runs8(d, runs, nruns, depth, color, stride, f, kind)
 
 AVX2_FN void span_direct_rgba8_avx2(const struct span_direct *d, const struct span_run *runs, int nruns,
                                     uint32_t *depth, uint8_t *color, int stride)
 {
-    const int nconst = d->constant[0] + d->constant[1] + d->constant[2] + d->constant[3];
-    const int kind = nconst == 0 ? COLOR_SMOOTH : nconst == 4 ? COLOR_FLAT : COLOR_MIXED;
-    switch (d->depth ? d->func & 7u : 8u) {
-    case 0: return;   /* GL_NEVER */
-    case 1: DIRECT_KIND_CASES(1)
-    case 2: DIRECT_KIND_CASES(2)
-    case 3: DIRECT_KIND_CASES(3)
-    case 4: DIRECT_KIND_CASES(4)
-    case 5: DIRECT_KIND_CASES(5)
-    case 6: DIRECT_KIND_CASES(6)
-    case 7: DIRECT_KIND_CASES(7)
-    default: DIRECT_KIND_CASES(0)   /* no depth test */
-    }
+    SPAN_DIRECT_DISPATCH(d, DIRECT_RUN);
 }
 
 #else /* not x86-64 with GCC/Clang: span_kernels.h maps the _avx2 names to the SSE2 versions */

@@ -35,8 +35,12 @@ static void read_simd_setting(void)
         span_simd_level = SPAN_SCALAR;
     else if (e && strcmp(e, "sse2") == 0)
         span_simd_level = SPAN_SSE2;
+    else if (!span_cpu_has_avx2())
+        span_simd_level = SPAN_SSE2;
+    else if (e && strcmp(e, "avx2") == 0)
+        span_simd_level = SPAN_AVX2;
     else
-        span_simd_level = span_cpu_has_avx2() ? SPAN_AVX2 : SPAN_SSE2;
+        span_simd_level = span_cpu_has_avx512() ? SPAN_AVX512 : SPAN_AVX2;
 }
 #endif
 

@@ -4,7 +4,8 @@
  * AVX2 version (`_avx2`, span_avx2.c, used when the CPU has AVX2), doing exactly the same IEEE
  * operations in the same order, lane by lane (mulps/addps/divps/cvtps2dq: never rcpps, rsqrtps or FMA;
  * the build has -ffp-contract=off).  tests/simd/ runs them on random inputs and requires identical
- * results.  MYGL_SIMD in the environment picks at run time: 0 the scalar versions, sse2 the SSE2 ones,
+ * results.  MYGL_SIMD in the environment picks at run time: 0 the scalar versions, sse2 the SSE2 ones, avx2
+ * the AVX2 ones (without the 16-lane direct kernel),
  * anything else (or unset) the widest the CPU has.
  *
  * The file is standalone (no GL headers) so that the test can compile it directly.
@@ -31,14 +32,17 @@
 #define span_depth_test_avx2 span_depth_test_sse2
 #define span_to_rgba8_avx2 span_to_rgba8_sse2
 #define span_direct_rgba8_avx2 span_direct_rgba8_sse2
+#define span_direct_rgba8_avx512 span_direct_rgba8_sse2
 #endif
 #define span_store_rgba8_avx2 span_store_rgba8_sse2
 
-/* The kernels in use: SPAN_SCALAR, SPAN_SSE2 or SPAN_AVX2 (set once, by span_kernels_init()). */
-enum { SPAN_SCALAR, SPAN_SSE2, SPAN_AVX2 };
+/* The kernels in use: SPAN_SCALAR, SPAN_SSE2, SPAN_AVX2 or SPAN_AVX512 (set once, by span_kernels_init()).
+ * SPAN_AVX512 only adds a 16-lane direct kernel (span_avx512.c); every other kernel is then the AVX2 one. */
+enum { SPAN_SCALAR, SPAN_SSE2, SPAN_AVX2, SPAN_AVX512 };
 extern int span_simd_level;
 void span_kernels_init(void);
 bool span_cpu_has_avx2(void);
+bool span_cpu_has_avx512(void);
 
 /* z[i] = clamp01(plane(x0+i, fy) [+ off]); clamp01(v) = v > 0 ? (v < 1 ? v : 1) : 0. */
 void span_eval_z_scalar(float a0, float dadx, float dady, float fy, int x0, int n, bool offset, float off, float *z);
@@ -112,15 +116,20 @@ void span_direct_rgba8_sse2(const struct span_direct *d, const struct span_run *
                             uint8_t *color, int stride);
 void span_direct_rgba8_avx2(const struct span_direct *d, const struct span_run *runs, int nruns, uint32_t *depth,
                             uint8_t *color, int stride);
+void span_direct_rgba8_avx512(const struct span_direct *d, const struct span_run *runs, int nruns, uint32_t *depth,
+                              uint8_t *color, int stride);
 
 /* Whether any live[i] is set, i < n. */
 bool span_any_live(const uint8_t *live, int n);
 
 #if defined(__x86_64__) || defined(__SSE2__)
 #define SPAN_KERNEL(name) \
-    (span_simd_level == SPAN_AVX2 ? name##_avx2 : span_simd_level == SPAN_SSE2 ? name##_sse2 : name##_scalar)
+    (span_simd_level >= SPAN_AVX2 ? name##_avx2 : span_simd_level == SPAN_SSE2 ? name##_sse2 : name##_scalar)
+#define SPAN_DIRECT_KERNEL \
+    (span_simd_level == SPAN_AVX512 ? span_direct_rgba8_avx512 : SPAN_KERNEL(span_direct_rgba8))
 #else
 #define SPAN_KERNEL(name) name##_scalar
+#define SPAN_DIRECT_KERNEL span_direct_rgba8_scalar
 #endif
 
 #endif
