@@ -10,6 +10,10 @@
 #include "rasterize/polygon_stipple.h"
 #include "context/context.h"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 static void update_mvp(struct gl_context *ctx)
 {
     struct transform_state *t = &ctx->transform;
@@ -82,9 +86,49 @@ void vertex_stage_prepare(struct gl_context *ctx)
 void draw_window_position(const struct viewport_xform *vp, struct vertex *v)
 {
     const float oow = 1.0f / v->clip[3];
+#if defined(__SSE2__)
+    /* lanes 0-2: (clip * oow) * scale + translate, as below; lane 3 is then oow itself */
+    const float scale[4] = { vp->scale[0], vp->scale[1], vp->scale[2], 0.0f };
+    const float translate[4] = { vp->translate[0], vp->translate[1], vp->translate[2], 0.0f };
+    const __m128 t = _mm_add_ps(_mm_mul_ps(_mm_mul_ps(_mm_loadu_ps(v->clip), _mm_set1_ps(oow)), _mm_loadu_ps(scale)),
+                                _mm_loadu_ps(translate));
+    _mm_storeu_ps(v->win, t);
+#else
     for (int i = 0; i < 3; i++)
         v->win[i] = v->clip[i] * oow * vp->scale[i] + vp->translate[i];
+#endif
     v->win[3] = oow;
+}
+
+/* clip = mvp * obj, each component ((x*m_k + y*m_4+k) + z*m_8+k) + w*m_12+k, and its clip mask
+ * (clip_mask's tests: x > w, 0 > x + w, ... false for NaN). */
+static inline void vertex_clip(const float *m, struct vertex *v)
+{
+    const float x = v->obj[0], y = v->obj[1], z = v->obj[2], w = v->obj[3];
+#if defined(__SSE2__)
+    const __m128 c = _mm_add_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(_mm_set1_ps(x), _mm_loadu_ps(m)),
+                                                      _mm_mul_ps(_mm_set1_ps(y), _mm_loadu_ps(m + 4))),
+                                           _mm_mul_ps(_mm_set1_ps(z), _mm_loadu_ps(m + 8))),
+                                _mm_mul_ps(_mm_set1_ps(w), _mm_loadu_ps(m + 12)));
+    _mm_storeu_ps(v->clip, c);
+    const __m128 cw = _mm_shuffle_ps(c, c, _MM_SHUFFLE(3, 3, 3, 3));
+    /* bit k of each: lane k (x, y, z) beyond +w, and below -w */
+    const unsigned above = (unsigned)_mm_movemask_ps(_mm_cmpgt_ps(c, cw)) & 7u;
+    const unsigned below = (unsigned)_mm_movemask_ps(_mm_cmplt_ps(_mm_add_ps(c, cw), _mm_setzero_ps())) & 7u;
+    static const unsigned char above_bits[8] = {
+        0, CLIP_RIGHT, CLIP_TOP, CLIP_RIGHT | CLIP_TOP, CLIP_FAR, CLIP_RIGHT | CLIP_FAR, CLIP_TOP | CLIP_FAR,
+        CLIP_RIGHT | CLIP_TOP | CLIP_FAR,
+    };
+    static const unsigned char below_bits[8] = {
+        0, CLIP_LEFT, CLIP_BOTTOM, CLIP_LEFT | CLIP_BOTTOM, CLIP_NEAR, CLIP_LEFT | CLIP_NEAR, CLIP_BOTTOM | CLIP_NEAR,
+        CLIP_LEFT | CLIP_BOTTOM | CLIP_NEAR,
+    };
+    v->clipmask = above_bits[above] | below_bits[below];
+#else
+    for (int k = 0; k < 4; k++)
+        v->clip[k] = x * m[k] + y * m[4 + k] + z * m[8 + k] + w * m[12 + k];
+    v->clipmask = clip_mask(v->clip);
+#endif
 }
 
 /* Vertex colour clamp (GL_CLAMP_VERTEX_COLOR) of an unlit colour: a NaN component comes out 0, as
@@ -101,10 +145,7 @@ void vertex_stage_run(struct gl_context *ctx, struct vertex *verts, int count)
     const struct viewport_xform *vp = &ctx->draw.vp;
     for (int i = 0; i < count; i++) {
         struct vertex *v = &verts[i];
-        const float x = v->obj[0], y = v->obj[1], z = v->obj[2], w = v->obj[3];
-        for (int k = 0; k < 4; k++)
-            v->clip[k] = x * m[k] + y * m[4 + k] + z * m[8 + k] + w * m[12 + k];
-        v->clipmask = clip_mask(v->clip);
+        vertex_clip(m, v);
         if (ctx->ops.clip_user_mask)
             v->clipmask |= user_clip_mask(ctx, v->clip);
         /* Colours: lit (vertex/lighting_shade.c) or the vertex colour; then the fog coordinate. */
