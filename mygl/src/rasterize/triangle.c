@@ -22,6 +22,9 @@
 #include "rasterize/raster_threads.h"
 
 #include <math.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 #include <stdint.h>
 #include <string.h>
 
@@ -109,6 +112,42 @@ static inline __attribute__((always_inline)) int step_rows(struct edge_bound u0,
     return n;
 }
 
+#if defined(__SSE2__)
+/* step_rows with the four bounds in two registers of two 64-bit lanes, (u0, u1) and (l0, l1), the same
+ * integers: q += dq + 1 + neg and r -= d & ~neg, neg being all ones where r + dr < 0 (its sign
+ * broadcast from the upper 32 bits, as SSE2 has no 64-bit compare).  A missing bound is fixed at the
+ * box (dq = dr = 0, r = -1: never a carry).  The scalar step_rows stays the reference (MYGL_SIMD=0). */
+static int step_rows_sse2(const struct edge_bound *up, int nup, const struct edge_bound *low, int nlow,
+                          int64_t px0, int64_t px1, int64_t y0, int64_t y1, struct span_run *out)
+{
+    const struct edge_bound fixed_up = { px1, -1, 1, 0, 0 }, fixed_low = { px0 - 1, -1, 1, 0, 0 };
+    const struct edge_bound *u1 = nup == 2 ? &up[1] : &fixed_up, *l1 = nlow == 2 ? &low[1] : &fixed_low;
+    __m128i qu = _mm_set_epi64x(u1->q, up[0].q), ru = _mm_set_epi64x(u1->r, up[0].r);
+    __m128i ql = _mm_set_epi64x(l1->q, low[0].q), rl = _mm_set_epi64x(l1->r, low[0].r);
+    const __m128i du = _mm_set_epi64x(u1->d, up[0].d), dl = _mm_set_epi64x(l1->d, low[0].d);
+    const __m128i dqu = _mm_set_epi64x(u1->dq + 1, up[0].dq + 1), dql = _mm_set_epi64x(l1->dq + 1, low[0].dq + 1);
+    const __m128i dru = _mm_set_epi64x(u1->dr, up[0].dr), drl = _mm_set_epi64x(l1->dr, low[0].dr);
+    int n = 0;
+    for (int64_t y = y0; y <= y1; y++) {
+        const int64_t hi = min64(px1, min64(_mm_cvtsi128_si64(qu), _mm_cvtsi128_si64(_mm_unpackhi_epi64(qu, qu))));
+        const int64_t lo = max64(px0, max64(_mm_cvtsi128_si64(ql), _mm_cvtsi128_si64(_mm_unpackhi_epi64(ql, ql))) + 1);
+        out[n].y = (int)y;
+        out[n].x0 = (int)lo;
+        out[n].n = (int)(hi - lo + 1);
+        n += lo <= hi;
+        ru = _mm_add_epi64(ru, dru);
+        rl = _mm_add_epi64(rl, drl);
+        const __m128i negu = _mm_srai_epi32(_mm_shuffle_epi32(ru, _MM_SHUFFLE(3, 3, 1, 1)), 31);
+        const __m128i negl = _mm_srai_epi32(_mm_shuffle_epi32(rl, _MM_SHUFFLE(3, 3, 1, 1)), 31);
+        qu = _mm_add_epi64(_mm_add_epi64(qu, dqu), negu);
+        ql = _mm_add_epi64(_mm_add_epi64(ql, dql), negl);
+        ru = _mm_sub_epi64(ru, _mm_andnot_si128(negu, du));
+        rl = _mm_sub_epi64(rl, _mm_andnot_si128(negl, dl));
+    }
+    return n;
+}
+#endif
+
 /* Runs are produced in batches of at most TRI_RUN_BATCH rows. */
 enum { TRI_RUN_BATCH = 64 };
 
@@ -144,6 +183,10 @@ static int stepped_runs(const struct edge e[3], int64_t px0, int64_t px1, int64_
         else if (e[i].dcdx < 0)
             edge_bound_init(&low[nlow++], -k, -e[i].dcdy, -e[i].dcdx);
     }
+#if defined(__SSE2__)
+    if (span_simd_level != SPAN_SCALAR)
+        return step_rows_sse2(up, nup, low, nlow, px0, px1, y0, y1, out);
+#endif
     if (nup == 2)
         return step_rows(up[0], up[1], low[0], low[0], 2, 1, px0, px1, y0, y1, out);
     if (nlow == 2)
@@ -468,7 +511,9 @@ void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const stru
     g.v[2] = v2;
     /* Polygon offset on the draw path is per vertex, before setup (polygon_offset.c). */
     struct vertex offset_copy[3];
-    const bool pipeline = fragops_needs_pipeline(ctx);
+    /* Without polygon offset, whether the draw takes the pipeline path does not matter here. */
+    const bool any_offset = ctx->ops.offset_fill || ctx->ops.offset_line || ctx->ops.offset_point;
+    const bool pipeline = any_offset && fragops_needs_pipeline(ctx);
     if (pipeline && (ctx->ops.offset_fill) && !ctx->ops.raster_non_polygon) {
         offset_copy[0] = *v0;
         offset_copy[1] = *v1;
@@ -496,7 +541,8 @@ void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const stru
     struct tri_shader ts;
     plane_setup(&ts.z, &basis, v[0]->win[2], v[1]->win[2], v[2]->win[2]);
     plane_setup(&ts.w, &basis, v[0]->win[3], v[1]->win[3], v[2]->win[3]);
-    ts.offset = !pipeline && !ctx->ops.raster_non_polygon && polygon_offset_setup(ctx, v[0], v[1], v[2], &ts.off);
+    ts.offset = any_offset && !pipeline && !ctx->ops.raster_non_polygon &&
+                polygon_offset_setup(ctx, v[0], v[1], v[2], &ts.off);
 
     /* Two-sided lighting: a back-facing triangle reads its colours from the back slots. */
     const bool flat = ctx->polygon.shade_model == GL_FLAT;
