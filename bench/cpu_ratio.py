@@ -10,7 +10,7 @@ a core is not charged for the wait, so on a busy machine the ratio stays close t
 It is only meaningful for one thread (MYGL_NUM_THREADS=1 against LP_NUM_THREADS=0), where CPU time and
 wall time coincide on an idle machine.  Each configuration runs N1 and N2 frames in separate processes and
 the per-frame time is (CPU(N2) - CPU(N1)) / (N2 - N1), so start-up (and llvmpipe's shader compiles, done
-in the first frames) cancels; the median of --reps such differences is reported.  Standard library only.
+in the first frames) cancels; the median (or, with --stat min, the least) of --reps such differences, the configurations interleaved, is reported.  Standard library only.
 Timings never decide pass/fail.
 """
 import argparse
@@ -41,6 +41,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--build", required=True, help="build directory (reads <build>/bench/bench_manifest.json)")
     ap.add_argument("--reps", type=int, default=3)
+    ap.add_argument("--stat", choices=("median", "min"), default="median",
+                    help="per-frame figure of the reps: median, or min (the least disturbed run, on a busy machine)")
     ap.add_argument("workloads", nargs="*", help=f"default: {' '.join(FRAMES)}")
     a = ap.parse_args()
     with open(os.path.join(a.build, "bench", "bench_manifest.json")) as f:
@@ -54,11 +56,13 @@ def main():
     print("|---|---|---|---|")
     for w in names:
         n1, n2 = FRAMES[w]
-        per_frame = {}
-        for label, build, env in CONFIGS:
-            exe = manifest["workloads"][w][build]
-            diffs = [(cpu_seconds(exe, n2, env) - cpu_seconds(exe, n1, env)) / (n2 - n1) for _ in range(a.reps)]
-            per_frame[label] = statistics.median(diffs)
+        diffs = {label: [] for label, _, _ in CONFIGS}
+        for _ in range(a.reps):   # interleaved, so that a change of load hits both alike
+            for label, build, env in CONFIGS:
+                exe = manifest["workloads"][w][build]
+                diffs[label].append((cpu_seconds(exe, n2, env) - cpu_seconds(exe, n1, env)) / (n2 - n1))
+        pick = min if a.stat == "min" else statistics.median
+        per_frame = {label: pick(d) for label, d in diffs.items()}
         ratio = per_frame["mygl"] / per_frame["osmesa"]
         print(f"| {w} | {per_frame['mygl'] * 1e3:.3f} ms | {per_frame['osmesa'] * 1e3:.3f} ms | {ratio:.2f} |",
               flush=True)

@@ -453,7 +453,7 @@ static void tri_direct_runs(void *data, const struct span_run *runs, int n)
 {
     const struct tri_job *t = data;
     const struct framebuffer *fb = &t->ctx->fb;
-    SPAN_DIRECT_KERNEL(&t->ts->dk, runs, n, fb->depth, fb->color, fb->width);
+    SPAN_DIRECT_KERNEL(t->g->px1 - t->g->px0 + 1)(&t->ts->dk, runs, n, fb->depth, fb->color, fb->width);
 }
 
 static void tri_general_runs(void *data, const struct span_run *runs, int n)
