@@ -7,6 +7,7 @@
 #include "context/context.h"
 #include "vertex/draw.h"
 #include "vertex/attrib_convert.h"
+#include "rasterize/polygon_offset.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -297,6 +298,26 @@ void immediate_fill_vertex(struct vertex *v, const struct current_attribs *cur, 
     v->edge_flag = cur->edge_flag;
 }
 
+/* A long block of independent triangles or quads is drawn in chunks of IMMEDIATE_CHUNK vertices (the
+ * buffer then stays in the caches: one glBegin of 30 000 vertices would be 10 MB written and read back).
+ * Split at a primitive boundary, the draws give the same pixels as one draw: each such primitive is set up
+ * on its own, in order, from the same state, and the vertex format (per_vertex_attribs) is the block's so
+ * far, as it would be at a wrap for a new attribute.  Only on the plain path: not while recording
+ * feedback or selection, replaying a display list, drawing through the polygon pipeline (polygon modes,
+ * stipple, smooth or offset variants) or with stray glVertex calls pending. */
+enum { IMMEDIATE_CHUNK = 768 };   /* a multiple of 3 and of 4 */
+
+static void immediate_chunk(struct gl_context *ctx)
+{
+    struct immediate *im = &ctx->immediate;
+    const int size = im->mode == GL_TRIANGLES ? 3 : 4;
+    const int n_open = im->count - im->prims[im->prim_count].start;
+    if (n_open % size != 0 || im->from_list || im->stray != 0 || ctx->feedback.render_mode != GL_RENDER ||
+        fragops_needs_pipeline(ctx))
+        return;
+    wrap_open_block(ctx, true);
+}
+
 void immediate_emit_vertex(struct gl_context *ctx, GLfloat x, GLfloat y, GLfloat z, GLfloat w)
 {
     struct immediate *im = &ctx->immediate;
@@ -307,6 +328,8 @@ void immediate_emit_vertex(struct gl_context *ctx, GLfloat x, GLfloat y, GLfloat
     const GLfloat pos[4] = { x, y, z, w };
     immediate_fill_vertex(&im->verts[im->count], &ctx->current, pos);
     im->verts[im->count++].material_snapshot = ctx->lighting.current_snapshot;
+    if (im->count >= IMMEDIATE_CHUNK && (im->mode == GL_TRIANGLES || im->mode == GL_QUADS))
+        immediate_chunk(ctx);
 }
 
 void immediate_emit_vertex_sized(struct gl_context *ctx, int size, GLfloat x, GLfloat y, GLfloat z, GLfloat w)
