@@ -97,6 +97,8 @@ void pixel_zoom_runs(struct gl_context *ctx, int x, int y, int width, int height
     vp->translate[1] = 0.5f * fh;
     vp->scale[2] = 0.5f;
     vp->translate[2] = 0.5f;
+    vp->scale[3] = 0.0f;
+    vp->translate[3] = 0.0f;
     ctx->draw.vary_mask = VARYMASK_TEX0;
 
     /* v0 = (x0, y1), v1 = (x1, y1), v2 = (x1, y0), v3 = (x0, y0) */

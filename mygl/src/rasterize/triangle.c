@@ -444,7 +444,6 @@ struct tri_job {
     const struct tri_shader *ts;
     const struct tri_geometry *g;  /* edges and the bounding box, clipped to the framebuffer */
     bool front;
-    struct span *sp;               /* the shading thread's span (general path) */
 };
 
 /* The direct path (fragment_direct_rgba8_ok): a batch of runs goes to one kernel call, so a small
@@ -456,19 +455,29 @@ static void tri_direct_runs(void *data, const struct span_run *runs, int n)
     SPAN_DIRECT_KERNEL(t->g->px1 - t->g->px0 + 1)(&t->ts->dk, runs, n, fb->depth, fb->color, fb->width);
 }
 
+/* The general path: each run through shade_run, with the shading thread's span. */
+struct tri_general {
+    const struct tri_job *job;
+    struct span *sp;
+};
+
 static void tri_general_runs(void *data, const struct span_run *runs, int n)
 {
-    const struct tri_job *t = data;
+    const struct tri_general *w = data;
+    const struct tri_job *t = w->job;
     for (int r = 0; r < n; r++)
-        shade_run(t->ctx, t->sp, t->ts, t->front, runs[r].y, runs[r].x0, runs[r].x0 + runs[r].n - 1);
+        shade_run(t->ctx, w->sp, t->ts, t->front, runs[r].y, runs[r].x0, runs[r].x0 + runs[r].n - 1);
 }
 
 /* Shade rows y0..y1 of a job with span sp. */
 static void tri_job_shade(const struct tri_job *t, struct span *sp, int64_t y0, int64_t y1)
 {
-    struct tri_job own = *t;
-    own.sp = sp;
-    tri_runs(t->g, y0, y1, t->ts->direct ? tri_direct_runs : tri_general_runs, &own);
+    if (t->ts->direct) {
+        tri_runs(t->g, y0, y1, tri_direct_runs, (void *)t);
+        return;
+    }
+    struct tri_general w = { t, sp };
+    tri_runs(t->g, y0, y1, tri_general_runs, &w);
 }
 
 /* Rows are dealt out in bands of TRI_BAND_ROWS, band b to worker b % workers: each framebuffer row
@@ -537,10 +546,10 @@ void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const stru
                     ctx->fb.height))
         return;
     const struct vertex *const *v = g.v;
-    const struct plane_basis basis = g.basis;
+    const struct plane_basis *basis = &g.basis;
     struct tri_shader ts;
-    plane_setup(&ts.z, &basis, v[0]->win[2], v[1]->win[2], v[2]->win[2]);
-    plane_setup(&ts.w, &basis, v[0]->win[3], v[1]->win[3], v[2]->win[3]);
+    plane_setup(&ts.z, basis, v[0]->win[2], v[1]->win[2], v[2]->win[2]);
+    plane_setup(&ts.w, basis, v[0]->win[3], v[1]->win[3], v[2]->win[3]);
     ts.offset = any_offset && !pipeline && !ctx->ops.raster_non_polygon &&
                 polygon_offset_setup(ctx, v[0], v[1], v[2], &ts.off);
 
@@ -549,7 +558,7 @@ void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const stru
     const int color_offset = (ctx->draw.two_sided && !front) ? VARY_BCOLOR0 - VARY_COLOR0 : 0;
     ts.direct = fragment_direct_rgba8_ok(ctx);
     if (ts.direct) {
-        tri_direct_setup(ctx, &ts, v, &basis, provoking, color_offset, flat);
+        tri_direct_setup(ctx, &ts, v, basis, provoking, color_offset, flat);
     } else {
         ts.count = 0;
         for (int slot = 0; slot < VARY_COUNT; slot++)
@@ -568,12 +577,12 @@ void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const stru
                 if (ts.constant[k])
                     ts.value[k] = provoking->vary[src];
                 else
-                    tri_varying_plane(&ts.p[k], &basis, v, src);
+                    tri_varying_plane(&ts.p[k], basis, v, src);
             }
         }
     }
 
-    const struct tri_job job = { ctx, &ts, &g, front, NULL };
+    const struct tri_job job = { ctx, &ts, &g, front };
     struct raster_pool *pool = tri_pool(ctx, g.px1 - g.px0 + 1, g.py1 - g.py0 + 1);
     if (pool)
         raster_pool_run(pool, tri_job_worker, (void *)&job, ctx->span);

@@ -13,8 +13,8 @@ struct gl_context;
 
 /* The viewport transform in llvmpipe's y-down window space (llvmpipe-facts §2). */
 struct viewport_xform {
-    float scale[3];
-    float translate[3];
+    float scale[4];        /* x, y, z; [3] is 0 (loaded four at a time: draw_window_position) */
+    float translate[4];
 };
 
 /* State derived once per draw and read by clipping, rasterisation and the fragment stage. */

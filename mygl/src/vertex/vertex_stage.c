@@ -43,6 +43,8 @@ static void update_viewport(struct gl_context *ctx, struct viewport_xform *vp)
     vp->translate[1] = (float)ctx->fb.height - (half_h + y);
     vp->scale[2] = (float)(0.5 * (f - n));
     vp->translate[2] = (float)(0.5 * (n + f));
+    vp->scale[3] = 0.0f;
+    vp->translate[3] = 0.0f;
 }
 
 void vertex_stage_prepare(struct gl_context *ctx)
@@ -88,10 +90,8 @@ void draw_window_position(const struct viewport_xform *vp, struct vertex *v)
     const float oow = 1.0f / v->clip[3];
 #if defined(__SSE2__)
     /* lanes 0-2: (clip * oow) * scale + translate, as below; lane 3 is then oow itself */
-    const float scale[4] = { vp->scale[0], vp->scale[1], vp->scale[2], 0.0f };
-    const float translate[4] = { vp->translate[0], vp->translate[1], vp->translate[2], 0.0f };
-    const __m128 t = _mm_add_ps(_mm_mul_ps(_mm_mul_ps(_mm_loadu_ps(v->clip), _mm_set1_ps(oow)), _mm_loadu_ps(scale)),
-                                _mm_loadu_ps(translate));
+    const __m128 t = _mm_add_ps(_mm_mul_ps(_mm_mul_ps(_mm_loadu_ps(v->clip), _mm_set1_ps(oow)), _mm_loadu_ps(vp->scale)),
+                                _mm_loadu_ps(vp->translate));
     _mm_storeu_ps(v->win, t);
 #else
     for (int i = 0; i < 3; i++)
