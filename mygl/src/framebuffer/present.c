@@ -5,14 +5,52 @@
 #include "framebuffer/present.h"
 #include "context/context.h"
 
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
-static void write_row(uint8_t *dst, const uint8_t *src, int width, GLenum format)
+/* Frames of at least this many bytes are presented with streaming stores (copy_streaming). */
+enum { PRESENT_STREAMING_BYTES = 1 << 20 };
+
+/* n bytes to the user's buffer with streaming (non-temporal) stores where 16-byte aligned: a large frame
+ * is then written without first reading every line of the destination into the caches (present_flush
+ * fences them).  The bytes are memcpy's. */
+static void copy_streaming(uint8_t *dst, const uint8_t *src, size_t n)
+{
+#if defined(__SSE2__)
+    size_t i = (16 - ((uintptr_t)dst & 15u)) & 15u;
+    if (i > n)
+        i = n;
+    memcpy(dst, src, i);
+    for (; i + 64 <= n; i += 64) {
+        const __m128i a = _mm_loadu_si128((const __m128i *)(const void *)(src + i));
+        const __m128i b = _mm_loadu_si128((const __m128i *)(const void *)(src + i + 16));
+        const __m128i c = _mm_loadu_si128((const __m128i *)(const void *)(src + i + 32));
+        const __m128i d = _mm_loadu_si128((const __m128i *)(const void *)(src + i + 48));
+        _mm_stream_si128((__m128i *)(void *)(dst + i), a);
+        _mm_stream_si128((__m128i *)(void *)(dst + i + 16), b);
+        _mm_stream_si128((__m128i *)(void *)(dst + i + 32), c);
+        _mm_stream_si128((__m128i *)(void *)(dst + i + 48), d);
+    }
+    for (; i + 16 <= n; i += 16)
+        _mm_stream_si128((__m128i *)(void *)(dst + i), _mm_loadu_si128((const __m128i *)(const void *)(src + i)));
+    memcpy(dst + i, src + i, n - i);
+#else
+    memcpy(dst, src, n);
+#endif
+}
+
+static void write_row(uint8_t *dst, const uint8_t *src, int width, GLenum format, bool streaming)
 {
     switch (format) {
     case OSMESA_RGBA:
-        memcpy(dst, src, (size_t)width * 4);
+        if (streaming)
+            copy_streaming(dst, src, (size_t)width * 4);
+        else
+            memcpy(dst, src, (size_t)width * 4);
         break;
     case OSMESA_BGRA:
         for (int x = 0; x < width; x++, dst += 4, src += 4) {
@@ -109,6 +147,9 @@ void present_flush(struct gl_context *ctx)
         const int width = b->width < fb->width ? b->width : fb->width;
         const int height = b->height < fb->height ? b->height : fb->height;
         const size_t stride = (size_t)(b->row_length ? b->row_length : b->width) * bytes_per_pixel(b->format, b->type);
+        /* Streaming stores once the frame is larger than the caches would hold with the buffers
+         * rendered into (measured: 640x480 gears and 1024x1024 fill gain, a 256x256 cube does not). */
+        const bool streaming = (size_t)width * (size_t)height * 4u >= PRESENT_STREAMING_BYTES;
         for (int gl_row = 0; gl_row < height; gl_row++) {
             const uint8_t *src = fb->color + (size_t)(fb->height - 1 - gl_row) * fb->width * 4;
             const int dst_row = b->y_up ? gl_row : height - 1 - gl_row;
@@ -116,8 +157,12 @@ void present_flush(struct gl_context *ctx)
             if (fb->color_type != FB_COLOR_UNORM8)
                 write_wide_row(dst, fb, fb->height - 1 - gl_row, width, b->format);
             else
-                write_row(dst, src, width, b->format);
+                write_row(dst, src, width, b->format, streaming);
         }
+#if defined(__SSE2__)
+        if (streaming)
+            _mm_sfence();   /* the streaming stores are visible before glFinish returns */
+#endif
     }
     if (b->depth_copy)
         present_depth_copy(ctx);
