@@ -154,10 +154,28 @@ static inline bool context_outside_begin_end(struct gl_context *ctx)
     return true;
 }
 
+/* True when immediate_flush(ctx) would change nothing, so that FLUSH_VERTICES returns at once without a
+ * call: inside glBegin/glEnd it returns at once; outside, with no primitive pending, it only resets the
+ * fields below (and lighting_batch_done's), which are then already at their reset values.  Keep this
+ * list in step with immediate_flush's no-work branch (vertex/immediate.c). */
+static inline bool immediate_flush_is_noop(const struct gl_context *ctx)
+{
+    const struct immediate *im = &ctx->immediate;
+    if (im->inside)
+        return true;
+    const struct lighting_state *ls = &ctx->lighting;
+    return (im->prim_count | im->count | im->pos_size | im->stray | ls->snapshot_count |
+            ls->current_snapshot | (int)(im->per_vertex_attribs | im->format_pending | ls->varying_mask)) == 0;
+}
+
 /* Draw the vertices still waiting in the immediate buffer, so that they see the state they were
  * given under.  Every command that changes state calls it just before the change (and, like Mesa,
  * not when the call turns out to change nothing: that keeps glBegin/glEnd blocks merged). */
-#define FLUSH_VERTICES(ctx) immediate_flush(ctx)
+#define FLUSH_VERTICES(ctx) \
+    do { \
+        if (!immediate_flush_is_noop(ctx)) \
+            immediate_flush(ctx); \
+    } while (0)
 
 /* Public entry point prologue: fetch the current context or return. */
 #define GET_CONTEXT(ctx) \

@@ -128,6 +128,7 @@ void immediate_flush(struct gl_context *ctx)
 {
     struct immediate *im = &ctx->immediate;
     if (im->prim_count == 0 || im->inside) {
+        /* FLUSH_VERTICES skips the call when these are already reset (context.h, immediate_flush_is_noop). */
         if (!im->inside) {
             im->count = 0;
             im->per_vertex_attribs = 0;
