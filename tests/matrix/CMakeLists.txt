@@ -17,3 +17,14 @@ if(MYGL_TESTS_HAVE_MYGL)
 else()
   mygl_tests_placeholder(matrix_vs_osmesa)
 endif()
+
+# glRotatef's shortcuts (the vector-built R, the identity-base store) against the plain scalar R and the full
+# multiply, bit for bit, on random and special inputs; built from the library's sources directly.
+add_executable(matrix_rotate_paths rotate_paths.c
+  ${PROJECT_SOURCE_DIR}/mygl/src/state/matrix_math.c
+  ${PROJECT_SOURCE_DIR}/mygl/src/state/matrix_rotate.c)
+target_include_directories(matrix_rotate_paths PRIVATE ${PROJECT_SOURCE_DIR}/mygl/src)
+target_compile_definitions(matrix_rotate_paths PRIVATE _GNU_SOURCE)
+target_link_libraries(matrix_rotate_paths PRIVATE m)
+add_test(NAME matrix_rotate_paths COMMAND matrix_rotate_paths)
+set_tests_properties(matrix_rotate_paths PROPERTIES LABELS "mygl" TIMEOUT 300)

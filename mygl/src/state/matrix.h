@@ -5,7 +5,8 @@
  * tracked exactly as Mesa tracks them (llvmpipe-lighting-facts §1.2).
  *
  *   matrix_init, matrix_set_identity, matrix_load, matrix_mul_floats  — loading and general products
- *   matrix_rotate          — glRotatef by the derived arbitrary-axis formula
+ *   matrix_mul_kind        — Current = Current * m for an m of a known kind (the multiply the flags pick)
+ *   matrix_rotate          — glRotatef by the derived arbitrary-axis formula (state/matrix_rotate.c)
  *   matrix_translate, matrix_scale, matrix_frustum, matrix_ortho
  *   matrix_analyse         — recompute type/inverse if dirty (run at push, draw and spot-direction time)
  *   matrix_mul_matrix      — dest = a * b with flag union (used for the MVP)
@@ -15,6 +16,10 @@
 #define MYGL_MATRIX_H
 
 #include <stdbool.h>
+#include <string.h>
+#if defined(__SSE2__)
+#include <xmmintrin.h>
+#endif
 
 /* Flags (what the transform is made of). */
 #define MAT_FLAG_GENERAL        0x1u
@@ -60,8 +65,8 @@ struct gl_matrix {
 };
 
 void matrix_init(struct gl_matrix *mat);
-void matrix_set_identity(struct gl_matrix *mat);
 void matrix_load(struct gl_matrix *mat, const float m[16]);
+void matrix_mul_kind(struct gl_matrix *mat, const float m[16], unsigned flags);
 void matrix_mul_floats(struct gl_matrix *mat, const float m[16]);
 void matrix_mul_matrix(struct gl_matrix *dest, const struct gl_matrix *a, const struct gl_matrix *b);
 void matrix_rotate(struct gl_matrix *mat, float angle_degrees, float x, float y, float z);
@@ -71,6 +76,32 @@ void matrix_frustum(struct gl_matrix *mat, float l, float r, float b, float t, f
 void matrix_ortho(struct gl_matrix *mat, float l, float r, float b, float t, float n, float f);
 void matrix_analyse(struct gl_matrix *mat);
 bool matrix_is_length_preserving(const struct gl_matrix *mat);
+
+/* glLoadIdentity (inline: it runs once per call of a hot entry point): the elements and the inverse
+ * become the identity, as Mesa's _math_matrix_set_identity writes both; the geometry flags are kept
+ * (they are "sticky", lighting-facts §1.2) and the dirt is cleared.  Whole-column stores, so that a
+ * later 16-byte load of a column (matrix_rotate's identity test) is forwarded from one store. */
+static inline void matrix_set_identity(struct gl_matrix *mat)
+{
+#if defined(__SSE2__)
+    const __m128 e0 = _mm_setr_ps(1.0f, 0.0f, 0.0f, 0.0f), e1 = _mm_setr_ps(0.0f, 1.0f, 0.0f, 0.0f);
+    const __m128 e2 = _mm_setr_ps(0.0f, 0.0f, 1.0f, 0.0f), e3 = _mm_setr_ps(0.0f, 0.0f, 0.0f, 1.0f);
+    _mm_storeu_ps(mat->m, e0);
+    _mm_storeu_ps(mat->m + 4, e1);
+    _mm_storeu_ps(mat->m + 8, e2);
+    _mm_storeu_ps(mat->m + 12, e3);
+    _mm_storeu_ps(mat->inv, e0);
+    _mm_storeu_ps(mat->inv + 4, e1);
+    _mm_storeu_ps(mat->inv + 8, e2);
+    _mm_storeu_ps(mat->inv + 12, e3);
+#else
+    static const float identity[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
+    memcpy(mat->m, identity, sizeof(identity));
+    memcpy(mat->inv, identity, sizeof(identity));
+#endif
+    mat->type = MATRIX_IDENTITY;
+    mat->flags &= ~(MAT_DIRTY_FLAGS | MAT_DIRTY_TYPE | MAT_DIRTY_INVERSE);
+}
 
 /* Plain float helpers on raw column-major arrays. */
 void mat4_identity(float m[16]);

@@ -27,15 +27,6 @@ void matrix_init(struct gl_matrix *mat)
     mat->flags = 0;
 }
 
-/* glLoadIdentity: keeps the geometry flags (they are "sticky", lighting-facts §1.2), clears dirt. */
-void matrix_set_identity(struct gl_matrix *mat)
-{
-    mat4_identity(mat->m);
-    mat4_identity(mat->inv);
-    mat->type = MATRIX_IDENTITY;
-    mat->flags &= ~(MAT_DIRTY_FLAGS | MAT_DIRTY_TYPE | MAT_DIRTY_INVERSE);
-}
-
 /* glLoadMatrix: the flags must be rebuilt from the values at the next analysis. */
 void matrix_load(struct gl_matrix *mat, const float m[16])
 {
@@ -88,7 +79,7 @@ static void matmul34(float *p, const float *a, const float *b)
 }
 
 /* Current = Current * m, where m is known to be of the kind `flags` describes. */
-static void matrix_multf(struct gl_matrix *mat, const float m[16], unsigned flags)
+void matrix_mul_kind(struct gl_matrix *mat, const float m[16], unsigned flags)
 {
     mat->flags |= flags | MAT_DIRTY_TYPE | MAT_DIRTY_INVERSE;
     if (MAT_FLAGS_WITHIN(mat, MAT_FLAGS_3D))
@@ -111,77 +102,6 @@ void matrix_mul_matrix(struct gl_matrix *dest, const struct gl_matrix *a, const 
         matmul34(dest->m, a->m, b->m);
     else
         matmul4(dest->m, a->m, b->m);
-}
-
-/*
- * glRotatef: rotation by `angle_degrees` about the axis (x, y, z), counter-clockwise when seen from
- * the tip of the axis looking back at the origin (the right-hand rule).
- *
- * The derivation (../shared/seed/rotation-about-an-arbitrary-axis.md):
- *   1. Normalise the axis: u = (x, y, z) / |(x, y, z)|.
- *   2. Split any vector v into the part along u and the part perpendicular to it:
- *          v_par  = (v.u) u          v_perp = v - v_par
- *   3. v_par does not move.  v_perp turns in the plane perpendicular to u, spanned by v_perp and
- *          w = u x v_perp  (= u x v, since u x v_par = 0),
- *      which has the same length as v_perp and lies 90 degrees ahead of it:
- *          v_perp' = cos(theta) v_perp + sin(theta) w
- *   4. v' = v_par + v_perp' = cos(theta) v + (1 - cos(theta)) (v.u) u + sin(theta) (u x v).
- *   5. A matrix times e_j is its column j, so the columns of R are the images of e_x, e_y, e_z.
- *
- * To be bit-identical with Mesa (llvmpipe-facts §1), the products are grouped as Mesa groups them:
- * (1-c)*(u_i*u_j) and u_i*s, each term rounded before the single add; theta is computed in double,
- * rounded once to float and handed to sinf/cosf; a single non-zero axis component skips the
- * normalisation (only its sign is used); an axis shorter than 1e-4 leaves the matrix unchanged.
- * The zero-angle no-op is the caller's (glRotatef's) rule.
- */
-void matrix_rotate(struct gl_matrix *mat, float angle_degrees, float x, float y, float z)
-{
-    const float theta = (float)((double)angle_degrees * M_PI / 180.0);
-    const float s = sinf(theta);
-    const float c = cosf(theta);
-    float r[16];
-    mat4_identity(r);
-
-    const bool only_x = x != 0.0f && y == 0.0f && z == 0.0f;
-    const bool only_y = x == 0.0f && y != 0.0f && z == 0.0f;
-    const bool only_z = x == 0.0f && y == 0.0f && z != 0.0f;
-
-    if (only_x || only_y || only_z) {
-        /* Axis-aligned: u = +-e_k, so v.u and u x v reduce to sign changes.  The basis vectors in
-         * the rotation plane map to (c, +-s) and (-+s, c); the axis column stays e_k. */
-        const float sg = (only_x ? x : only_y ? y : z) < 0.0f ? -s : s;
-        const int k = only_x ? 0 : only_y ? 1 : 2;     /* axis index */
-        const int a = (k + 1) % 3, b = (k + 2) % 3;    /* the plane (a, b), in right-handed order */
-        MAT(r, a, a) = c;
-        MAT(r, b, b) = c;
-        MAT(r, b, a) = sg;   /* image of e_a: c e_a + s e_b */
-        MAT(r, a, b) = -sg;  /* image of e_b: -s e_a + c e_b */
-    } else {
-        /* Step 1: the unit axis u. */
-        const float mag = sqrtf(x * x + y * y + z * z);
-        if (mag <= 1.0e-4f)
-            return;
-        const float u[3] = { x / mag, y / mag, z / mag };
-        const float one_c = 1.0f - c;
-        /* sin(theta) * u, the coefficients of the cross product u x v. */
-        const float su[3] = { u[0] * s, u[1] * s, u[2] * s };
-
-        /* Steps 2-5 for v = e_j: v.u = u_j, so (1-c)(v.u)u has components (1-c)*(u_i*u_j);
-         * u x e_j has components su[...] with the signs of the cross product; cos(theta) e_j adds c
-         * on the diagonal. */
-        /* Written out per element (the same expressions as the loop over (j, i) they replace):
-         * (u x e_j)_i = +su_k when (j, i, k) is an even permutation, -su_k when odd. */
-        MAT(r, 0, 0) = one_c * (u[0] * u[0]) + c;
-        MAT(r, 1, 0) = one_c * (u[1] * u[0]) + su[2];
-        MAT(r, 2, 0) = one_c * (u[2] * u[0]) - su[1];
-        MAT(r, 0, 1) = one_c * (u[0] * u[1]) - su[2];
-        MAT(r, 1, 1) = one_c * (u[1] * u[1]) + c;
-        MAT(r, 2, 1) = one_c * (u[2] * u[1]) + su[0];
-        MAT(r, 0, 2) = one_c * (u[0] * u[2]) + su[1];
-        MAT(r, 1, 2) = one_c * (u[1] * u[2]) - su[0];
-        MAT(r, 2, 2) = one_c * (u[2] * u[2]) + c;
-    }
-    matrix_multf(mat, r, MAT_FLAG_ROTATION);
 }
 
 /* glTranslatef: the translation column, updated in place. */
@@ -219,7 +139,7 @@ void matrix_frustum(struct gl_matrix *mat, float l, float r, float b, float t, f
     MAT(m, 2, 2) = -(f + n) / (f - n);
     MAT(m, 2, 3) = -(2.0f * f * n) / (f - n);
     MAT(m, 3, 2) = -1.0f;
-    matrix_multf(mat, m, MAT_FLAG_PERSPECTIVE);
+    matrix_mul_kind(mat, m, MAT_FLAG_PERSPECTIVE);
 }
 
 void matrix_ortho(struct gl_matrix *mat, float l, float r, float b, float t, float n, float f)
@@ -232,7 +152,7 @@ void matrix_ortho(struct gl_matrix *mat, float l, float r, float b, float t, flo
     MAT(m, 1, 3) = -(t + b) / (t - b);
     MAT(m, 2, 2) = -2.0f / (f - n);
     MAT(m, 2, 3) = -(f + n) / (f - n);
-    matrix_multf(mat, m, MAT_FLAG_GENERAL_SCALE | MAT_FLAG_TRANSLATION);
+    matrix_mul_kind(mat, m, MAT_FLAG_GENERAL_SCALE | MAT_FLAG_TRANSLATION);
 }
 
 void mat4_transform_row_vector(float u[4], const float v[4], const float m[16])
