@@ -135,11 +135,13 @@ def main():
         compiled = (name not in NOT_COMPILED and ret == "void" and
                     not re.match(r"^gl(Get|Is|Gen|Delete)[A-Z]", name))
         body = []
-        body.append(f"GLAPI {ret} GLAPIENTRY {name}({proto_params})")
-        body.append("{")
         if compiled:
-            body.append("    struct gl_context *ctx = context_current();")
-            body.append("    if (ctx && ctx->dlist.compiling) {")
+            # The recording runs in a cold function of its own, so that the wrapper's usual path (not
+            # compiling) needs no stack frame: two tests and a tail call of exec_.
+            record_params = "struct gl_context *ctx" + ("" if proto_params == "void" else f", {proto_params}")
+            body.append(f"static __attribute__((cold, noinline)) int record_{name}({record_params})")
+            body.append("{")
+            body.append("    {")
             if name in CUSTOM_SAVE:
                 body.append(f"        dlist_save_{name}(ctx{', ' if call_args else ''}{call_args});")
             else:
@@ -197,10 +199,18 @@ def main():
                 rp.append("        return;")
                 rp.append("    }")
                 replay.extend(rp)
-            body.append("        if (ctx->dlist.mode == GL_COMPILE)")
-            body.append("            return;")
             body.append("    }")
+            body.append("    return ctx->dlist.mode == GL_COMPILE;")
+            body.append("}")
+            body.append("")
+            body.append(f"GLAPI {ret} GLAPIENTRY {name}({proto_params})")
+            body.append("{")
+            body.append("    struct gl_context *ctx = context_current();")
+            body.append(f"    if (ctx && ctx->dlist.compiling && record_{name}(ctx{', ' if call_args else ''}{call_args}))")
+            body.append("        return;")
         else:
+            body.append(f"GLAPI {ret} GLAPIENTRY {name}({proto_params})")
+            body.append("{")
             body.append("    struct gl_context *ctx = context_current();")
         body.append(f"    if (!exec_{name}) {{")
         body.append(f"        api_not_implemented(ctx, \"{name}\");")
