@@ -22,7 +22,8 @@ endif()
 # multiply, bit for bit, on random and special inputs; built from the library's sources directly.
 add_executable(matrix_rotate_paths rotate_paths.c
   ${PROJECT_SOURCE_DIR}/mygl/src/state/matrix_math.c
-  ${PROJECT_SOURCE_DIR}/mygl/src/state/matrix_rotate.c)
+  ${PROJECT_SOURCE_DIR}/mygl/src/state/matrix_rotate.c
+  ${PROJECT_SOURCE_DIR}/mygl/src/state/matrix_analyse.c)
 target_include_directories(matrix_rotate_paths PRIVATE ${PROJECT_SOURCE_DIR}/mygl/src)
 target_compile_definitions(matrix_rotate_paths PRIVATE _GNU_SOURCE)
 target_link_libraries(matrix_rotate_paths PRIVATE m)

@@ -3,10 +3,13 @@
  *   1. The vector-built R (rotation_build_lanes) equals the scalar R (rotation_build) for every finite input.
  *   2. matrix_rotate on a base matrix equals "scalar R, then the multiply the flags pick" (matrix_mul_kind): on the
  *      identity under every kind of sticky flags (matmul34 and matmul4), where the identity shortcut applies, and on
- *      bases that are not bitwise the identity (a -0 in it, random affine and general matrices).  Elements, flags
- *      and type must match; NaNs too, bit for bit (both sides run the same multiply whenever one can appear).
+ *      bases the shortcut must not take (an identity with a -0, the identity loaded as a general matrix, random
+ *      affine and general matrices).  Elements, flags and type must match; NaNs too, bit for bit (both sides run
+ *      the same multiply whenever one can appear).
  *   3. The shortcut's premise on its own: I * R computed by the multiply is R whenever rotation_is_plain(R).
  *   4. matrix_is_identity and rotation_is_plain on every single-element change (-0, 1 ulp, infinity, NaN).
+ *   5. MAT_IS_IDENTITY, the shortcut's test, is set only on a bitwise identity, over random chains of the calls
+ *      that write a matrix.
  * Inputs: seeded random angles and axes, and special values (zeros of both signs, axis-aligned axes, axes on both
  * sides of the 1e-4 threshold, tiny and huge values, denormals, infinities, NaNs).  The counts printed at the end
  * show that each path ran; the test fails if one never did. */
@@ -99,32 +102,73 @@ static const unsigned identity_flags[N_IDENTITY_FLAGS] = {
     MAT_FLAG_GENERAL, MAT_FLAG_PERSPECTIVE, MAT_FLAG_ROTATION | MAT_FLAG_SINGULAR,
 };
 
+/* Bases are made through the library's own calls, so that MAT_IS_IDENTITY says what they hold. */
 static void make_base(struct gl_matrix *base, int which)
 {
     matrix_init(base);
-    if (which < N_IDENTITY_FLAGS) {
-        base->flags = identity_flags[which];
+    if (which < N_IDENTITY_FLAGS) {   /* glLoadIdentity under sticky flags */
+        base->flags |= identity_flags[which];
+        matrix_set_identity(base);
         return;
     }
+    float m[16];
+    mat4_identity(m);
     switch (which - N_IDENTITY_FLAGS) {
     case 0:   /* the identity but for one -0: not bitwise the identity */
-        base->m[1 + 4 * below(3)] = -0.0f;
-        base->flags = MAT_FLAG_ROTATION;
+        m[1 + 4 * below(3)] = -0.0f;
         break;
-    case 1:   /* a random affine matrix */
+    case 1:   /* the identity through glLoadMatrixf: the flag does not know it (the multiply runs) */
+        break;
+    case 2:   /* a random affine matrix */
         for (int c = 0; c < 4; c++)
             for (int r = 0; r < 3; r++)
-                base->m[c * 4 + r] = range_f(-3.0f, 3.0f);
-        base->flags = MAT_FLAG_GENERAL_3D | MAT_FLAG_TRANSLATION;
+                m[c * 4 + r] = range_f(-3.0f, 3.0f);
         break;
     default:  /* a random general matrix, now and then with special values */
         for (int i = 0; i < 16; i++)
-            base->m[i] = below(8) == 0 ? special[below(N_SPECIAL)] : range_f(-3.0f, 3.0f);
-        base->flags = MAT_FLAG_GENERAL;
+            m[i] = below(8) == 0 ? special[below(N_SPECIAL)] : range_f(-3.0f, 3.0f);
         break;
     }
+    matrix_load(base, m);
+    base->flags &= ~MAT_FLAG_GENERAL;
+    base->flags |= which - N_IDENTITY_FLAGS == 3 ? MAT_FLAG_GENERAL : MAT_FLAG_ROTATION;
 }
-#define N_BASES (N_IDENTITY_FLAGS + 3)
+#define N_BASES (N_IDENTITY_FLAGS + 4)
+
+/* MAT_IS_IDENTITY is only ever set on a bitwise identity: random chains of the calls that write a matrix. */
+static long flag_checks;
+
+static void check_identity_flag_chains(void)
+{
+    for (int chain = 0; chain < 20000; chain++) {
+        struct gl_matrix mat, other, prod;
+        matrix_init(&mat);
+        for (int step = 0; step < 8; step++) {
+            float m[16];
+            mat4_identity(m);
+            const float a = pick_angle(), x = range_f(-2.0f, 2.0f), y = below(3) ? 0.0f : range_f(-2.0f, 2.0f);
+            switch (below(11)) {
+            case 0: matrix_set_identity(&mat); break;
+            case 1: matrix_load(&mat, m); break;
+            case 2: m[below(16)] = special[below(N_SPECIAL)]; matrix_load(&mat, m); break;
+            case 3: matrix_rotate(&mat, a, x, y, below(2) ? 0.0f : 1.0f); break;
+            case 4: matrix_translate(&mat, x, y, 0.0f); break;
+            case 5: matrix_scale(&mat, 1.0f, 1.0f, below(2) ? 1.0f : x); break;
+            case 6: m[below(16)] = -0.0f; matrix_mul_floats(&mat, m); break;
+            case 7: matrix_mul_kind(&mat, m, MAT_FLAG_ROTATION); break;
+            case 8: matrix_ortho(&mat, -1.0f, 1.0f, -1.0f, 1.0f, 1.0f, -1.0f); break;
+            case 9: matrix_init(&other); matrix_mul_matrix(&prod, &other, &mat); mat = prod; break;
+            default: matrix_analyse(&mat); break;
+            }
+            flag_checks++;
+            if ((mat.flags & MAT_IS_IDENTITY) && !matrix_is_identity(mat.m)) {
+                if (++failures <= 20)
+                    printf("FAIL MAT_IS_IDENTITY set on a matrix that is not the identity (chain %d step %d)\n",
+                           chain, step);
+            }
+        }
+    }
+}
 
 static long lanes_checked, shortcut_cases, identity_not_plain, product_differs_from_r, products_checked;
 
@@ -219,6 +263,7 @@ static void check_predicates(void)
 int main(void)
 {
     check_predicates();
+    check_identity_flag_chains();
     /* Every special angle with every special axis component pattern (one component varied at a time
      * around a few fixed axes, and all three from the special list). */
     for (size_t a = 0; a < N_SPECIAL_ANGLE; a++) {
@@ -238,8 +283,8 @@ int main(void)
     for (int n = 0; n < 200000; n++)
         check_case(pick_angle(), pick_axis_component(), pick_axis_component(), pick_axis_component());
 
-    printf("lanes checked %ld, products checked %ld, identity shortcut cases %ld, identity cases not plain %ld "
-           "(of which I*R != R: %ld)\n", lanes_checked, products_checked, shortcut_cases, identity_not_plain,
+    printf("identity-flag checks %ld, lanes checked %ld, products checked %ld, identity shortcut cases %ld, identity cases not plain %ld "
+           "(of which I*R != R: %ld)\n", flag_checks, lanes_checked, products_checked, shortcut_cases, identity_not_plain,
            product_differs_from_r);
     if (lanes_checked < 100000 || shortcut_cases < 100000 || identity_not_plain < 1000 || product_differs_from_r == 0) {
         printf("FAIL: a path was not exercised enough\n");

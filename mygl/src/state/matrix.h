@@ -33,6 +33,10 @@
 #define MAT_DIRTY_TYPE          0x100u
 #define MAT_DIRTY_FLAGS         0x200u
 #define MAT_DIRTY_INVERSE       0x400u
+/* Not Mesa's: the elements are bitwise the identity's.  Set only by matrix_init and matrix_set_identity,
+ * cleared by everything that writes the elements (all of it in state/matrix_*.c), so that glRotatef can
+ * tell an identity base with one test (state/matrix_rotate.c).  Outside the geometry and dirt masks. */
+#define MAT_IS_IDENTITY         0x800u
 
 #define MAT_FLAGS_ANGLE_PRESERVING (MAT_FLAG_ROTATION | MAT_FLAG_TRANSLATION | MAT_FLAG_UNIFORM_SCALE)
 #define MAT_FLAGS_GEOMETRY (MAT_FLAG_GENERAL | MAT_FLAG_ROTATION | MAT_FLAG_TRANSLATION | \
@@ -100,7 +104,7 @@ static inline void matrix_set_identity(struct gl_matrix *mat)
     memcpy(mat->inv, identity, sizeof(identity));
 #endif
     mat->type = MATRIX_IDENTITY;
-    mat->flags &= ~(MAT_DIRTY_FLAGS | MAT_DIRTY_TYPE | MAT_DIRTY_INVERSE);
+    mat->flags = (mat->flags & ~(MAT_DIRTY_FLAGS | MAT_DIRTY_TYPE | MAT_DIRTY_INVERSE)) | MAT_IS_IDENTITY;
 }
 
 /* Plain float helpers on raw column-major arrays. */

@@ -25,6 +25,23 @@ static void matrix_changed(struct gl_context *ctx, struct matrix_stack *s)
         ctx->transform.mvp_dirty = true;
 }
 
+/* The current stack, for a call that is about to change its top: the derived state is marked first
+ * (nothing reads the mark before the change is done).  One test for the usual GL_MODELVIEW; glMatrixMode
+ * only ever stores the three valid modes. */
+static inline struct matrix_stack *changing_stack(struct gl_context *ctx)
+{
+    struct transform_state *t = &ctx->transform;
+    if (__builtin_expect(t->matrix_mode == GL_MODELVIEW, 1)) {
+        t->mvp_dirty = true;
+        return &t->modelview;
+    }
+    if (t->matrix_mode == GL_PROJECTION) {
+        t->mvp_dirty = true;
+        return &t->projection;
+    }
+    return &t->texture[t->active_texture];
+}
+
 GLAPI void GLAPIENTRY glMatrixMode(GLenum mode)
 {
     GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
@@ -39,9 +56,7 @@ GLAPI void GLAPIENTRY glLoadIdentity(void)
 {
     GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     FLUSH_VERTICES(ctx);
-    struct matrix_stack *s = current_stack(ctx);
-    matrix_set_identity(stack_top(s));
-    matrix_changed(ctx, s);
+    matrix_set_identity(stack_top(changing_stack(ctx)));
 }
 
 static void load_matrix(struct gl_context *ctx, const GLfloat *m)
@@ -189,9 +204,7 @@ GLAPI void GLAPIENTRY glRotatef(GLfloat angle, GLfloat x, GLfloat y, GLfloat z)
     if (angle == 0.0f)
         return;
     FLUSH_VERTICES(ctx);
-    struct matrix_stack *s = current_stack(ctx);
-    matrix_rotate(stack_top(s), angle, x, y, z);
-    matrix_changed(ctx, s);
+    matrix_rotate(stack_top(changing_stack(ctx)), angle, x, y, z);
 }
 
 GLAPI void GLAPIENTRY glRotated(GLdouble angle, GLdouble x, GLdouble y, GLdouble z)
@@ -203,9 +216,7 @@ GLAPI void GLAPIENTRY glTranslatef(GLfloat x, GLfloat y, GLfloat z)
 {
     GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     FLUSH_VERTICES(ctx);
-    struct matrix_stack *s = current_stack(ctx);
-    matrix_translate(stack_top(s), x, y, z);
-    matrix_changed(ctx, s);
+    matrix_translate(stack_top(changing_stack(ctx)), x, y, z);
 }
 
 GLAPI void GLAPIENTRY glTranslated(GLdouble x, GLdouble y, GLdouble z)
@@ -217,9 +228,7 @@ GLAPI void GLAPIENTRY glScalef(GLfloat x, GLfloat y, GLfloat z)
 {
     GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     FLUSH_VERTICES(ctx);
-    struct matrix_stack *s = current_stack(ctx);
-    matrix_scale(stack_top(s), x, y, z);
-    matrix_changed(ctx, s);
+    matrix_scale(stack_top(changing_stack(ctx)), x, y, z);
 }
 
 GLAPI void GLAPIENTRY glScaled(GLdouble x, GLdouble y, GLdouble z)
@@ -239,9 +248,7 @@ GLAPI void GLAPIENTRY glFrustum(GLdouble left, GLdouble right, GLdouble bottom, 
         return;
     }
     FLUSH_VERTICES(ctx);
-    struct matrix_stack *s = current_stack(ctx);
-    matrix_frustum(stack_top(s), l, r, b, t, n, f);
-    matrix_changed(ctx, s);
+    matrix_frustum(stack_top(changing_stack(ctx)), l, r, b, t, n, f);
 }
 
 GLAPI void GLAPIENTRY glOrtho(GLdouble left, GLdouble right, GLdouble bottom, GLdouble top,
@@ -255,7 +262,5 @@ GLAPI void GLAPIENTRY glOrtho(GLdouble left, GLdouble right, GLdouble bottom, GL
         return;
     }
     FLUSH_VERTICES(ctx);
-    struct matrix_stack *s = current_stack(ctx);
-    matrix_ortho(stack_top(s), l, r, b, t, n, f);
-    matrix_changed(ctx, s);
+    matrix_ortho(stack_top(changing_stack(ctx)), l, r, b, t, n, f);
 }

@@ -24,7 +24,7 @@ void matrix_init(struct gl_matrix *mat)
     mat4_identity(mat->m);
     mat4_identity(mat->inv);
     mat->type = MATRIX_IDENTITY;
-    mat->flags = 0;
+    mat->flags = MAT_IS_IDENTITY;
 }
 
 /* glLoadMatrix: the flags must be rebuilt from the values at the next analysis. */
@@ -81,7 +81,7 @@ static void matmul34(float *p, const float *a, const float *b)
 /* Current = Current * m, where m is known to be of the kind `flags` describes. */
 void matrix_mul_kind(struct gl_matrix *mat, const float m[16], unsigned flags)
 {
-    mat->flags |= flags | MAT_DIRTY_TYPE | MAT_DIRTY_INVERSE;
+    mat->flags = (mat->flags | flags | MAT_DIRTY_TYPE | MAT_DIRTY_INVERSE) & ~MAT_IS_IDENTITY;
     if (MAT_FLAGS_WITHIN(mat, MAT_FLAGS_3D))
         matmul34(mat->m, mat->m, m);
     else
@@ -91,13 +91,14 @@ void matrix_mul_kind(struct gl_matrix *mat, const float m[16], unsigned flags)
 /* glMultMatrix: a general matrix; its flags are rebuilt from the values at the next analysis. */
 void matrix_mul_floats(struct gl_matrix *mat, const float m[16])
 {
-    mat->flags |= MAT_FLAG_GENERAL | MAT_DIRTY_TYPE | MAT_DIRTY_INVERSE | MAT_DIRTY_FLAGS;
+    mat->flags = (mat->flags | MAT_FLAG_GENERAL | MAT_DIRTY_TYPE | MAT_DIRTY_INVERSE | MAT_DIRTY_FLAGS) &
+                 ~MAT_IS_IDENTITY;
     matmul4(mat->m, mat->m, m);
 }
 
 void matrix_mul_matrix(struct gl_matrix *dest, const struct gl_matrix *a, const struct gl_matrix *b)
 {
-    dest->flags = a->flags | b->flags | MAT_DIRTY_TYPE | MAT_DIRTY_INVERSE;
+    dest->flags = (a->flags | b->flags | MAT_DIRTY_TYPE | MAT_DIRTY_INVERSE) & ~MAT_IS_IDENTITY;
     if (MAT_FLAGS_WITHIN(dest, MAT_FLAGS_3D))
         matmul34(dest->m, a->m, b->m);
     else
@@ -110,7 +111,7 @@ void matrix_translate(struct gl_matrix *mat, float x, float y, float z)
     float *m = mat->m;
     for (int i = 0; i < 4; i++)
         m[12 + i] = m[i] * x + m[4 + i] * y + m[8 + i] * z + m[12 + i];
-    mat->flags |= MAT_FLAG_TRANSLATION | MAT_DIRTY_TYPE | MAT_DIRTY_INVERSE;
+    mat->flags = (mat->flags | MAT_FLAG_TRANSLATION | MAT_DIRTY_TYPE | MAT_DIRTY_INVERSE) & ~MAT_IS_IDENTITY;
 }
 
 /* glScalef: columns scaled in place (not a matrix multiply). */
@@ -126,7 +127,7 @@ void matrix_scale(struct gl_matrix *mat, float x, float y, float z)
         mat->flags |= MAT_FLAG_UNIFORM_SCALE;
     else
         mat->flags |= MAT_FLAG_GENERAL_SCALE;
-    mat->flags |= MAT_DIRTY_TYPE | MAT_DIRTY_INVERSE;
+    mat->flags = (mat->flags | MAT_DIRTY_TYPE | MAT_DIRTY_INVERSE) & ~MAT_IS_IDENTITY;
 }
 
 void matrix_frustum(struct gl_matrix *mat, float l, float r, float b, float t, float n, float f)

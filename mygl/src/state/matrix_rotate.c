@@ -216,7 +216,7 @@ void matrix_rotate(struct gl_matrix *mat, float angle_degrees, float x, float y,
     if (kind == ROTATION_GENERAL_FINITE) {
         __m128 col[3];
         rotation_columns(col, &rot);
-        if (is_identity(mat->m)) {
+        if (mat->flags & MAT_IS_IDENTITY) {
             /* The columns are finite (see above); plain when no lane is -0 (lane 3 is +0). */
             const __m128i neg0 = _mm_set1_epi32(INT32_MIN);
             const __m128i z0 = _mm_cmpeq_epi32(_mm_castps_si128(col[0]), neg0);
@@ -224,7 +224,7 @@ void matrix_rotate(struct gl_matrix *mat, float angle_degrees, float x, float y,
             const __m128i z2 = _mm_cmpeq_epi32(_mm_castps_si128(col[2]), neg0);
             if (_mm_movemask_epi8(_mm_or_si128(_mm_or_si128(z0, z1), z2)) == 0) {
                 store_columns(mat->m, col);
-                mat->flags |= MAT_FLAG_ROTATION | MAT_DIRTY_TYPE | MAT_DIRTY_INVERSE;
+                mat->flags = (mat->flags | MAT_FLAG_ROTATION | MAT_DIRTY_TYPE | MAT_DIRTY_INVERSE) & ~MAT_IS_IDENTITY;
                 return;
             }
         }
@@ -234,9 +234,9 @@ void matrix_rotate(struct gl_matrix *mat, float angle_degrees, float x, float y,
     }
 #endif
     rotation_build(r, &rot, kind);
-    if (is_identity(mat->m) && rotation_is_plain(r)) {
+    if ((mat->flags & MAT_IS_IDENTITY) && rotation_is_plain(r)) {
         memcpy(mat->m, r, sizeof(r));
-        mat->flags |= MAT_FLAG_ROTATION | MAT_DIRTY_TYPE | MAT_DIRTY_INVERSE;
+        mat->flags = (mat->flags | MAT_FLAG_ROTATION | MAT_DIRTY_TYPE | MAT_DIRTY_INVERSE) & ~MAT_IS_IDENTITY;
         return;
     }
     matrix_mul_kind(mat, r, MAT_FLAG_ROTATION);
