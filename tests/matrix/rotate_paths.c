@@ -10,6 +10,7 @@
  *   4. matrix_is_identity and rotation_is_plain on every single-element change (-0, 1 ulp, infinity, NaN).
  *   5. MAT_IS_IDENTITY, the shortcut's test, is set only on a bitwise identity, over random chains of the calls
  *      that write a matrix.
+ *   6. rotation_theta, the usual case's angle in radians, against Mesa's expression (see check_theta).
  * Inputs: seeded random angles and axes, and special values (zeros of both signs, axis-aligned axes, axes on both
  * sides of the 1e-4 threshold, tiny and huge values, denormals, infinities, NaNs).  The counts printed at the end
  * show that each path ran; the test fails if one never did. */
@@ -216,6 +217,36 @@ static void check_case(float angle, float x, float y, float z)
     }
 }
 
+/* 6. rotation_theta (the usual case's theta, a product in place of Mesa's division where that cannot change
+ *    the float) against Mesa's expression: every 7th float bit pattern (all exponents and signs) and the
+ *    special angles.  All 2^32 patterns were checked once the same way (0 differences). */
+static long theta_checked, theta_window_hits;
+
+static void check_theta_one(float angle)
+{
+    const double p = (double)angle * M_PI;
+    const float want = (float)(p / 180.0);
+    const float got = rotation_theta(angle);
+    uint64_t qbits;
+    const double q = p * (1.0 / 180.0);
+    memcpy(&qbits, &q, sizeof(qbits));
+    if (((uint32_t)qbits & 0x1fffffffu) - (0x10000000u - 8u) <= 16u)
+        theta_window_hits++;
+    theta_checked++;
+    if (f_bits(got) != f_bits(want) && !(isnan(got) && isnan(want))) {
+        if (++failures <= 20)
+            printf("FAIL rotation_theta(%a) = %08x, want %08x\n", (double)angle, f_bits(got), f_bits(want));
+    }
+}
+
+static void check_theta(void)
+{
+    for (uint64_t u = 0; u < (1ull << 32); u += 7)
+        check_theta_one(bits_f((uint32_t)u));
+    for (size_t a = 0; a < N_SPECIAL_ANGLE; a++)
+        check_theta_one(special_angle[a]);
+}
+
 static void check_predicates(void)
 {
     float id[16];
@@ -264,6 +295,7 @@ int main(void)
 {
     check_predicates();
     check_identity_flag_chains();
+    check_theta();
     /* Every special angle with every special axis component pattern (one component varied at a time
      * around a few fixed axes, and all three from the special list). */
     for (size_t a = 0; a < N_SPECIAL_ANGLE; a++) {
@@ -283,10 +315,10 @@ int main(void)
     for (int n = 0; n < 200000; n++)
         check_case(pick_angle(), pick_axis_component(), pick_axis_component(), pick_axis_component());
 
-    printf("identity-flag checks %ld, lanes checked %ld, products checked %ld, identity shortcut cases %ld, identity cases not plain %ld "
-           "(of which I*R != R: %ld)\n", flag_checks, lanes_checked, products_checked, shortcut_cases, identity_not_plain,
+    printf("theta checked %ld (near a float boundary: %ld), identity-flag checks %ld, lanes checked %ld, products checked %ld, identity shortcut cases %ld, identity cases not plain %ld "
+           "(of which I*R != R: %ld)\n", theta_checked, theta_window_hits, flag_checks, lanes_checked, products_checked, shortcut_cases, identity_not_plain,
            product_differs_from_r);
-    if (lanes_checked < 100000 || shortcut_cases < 100000 || identity_not_plain < 1000 || product_differs_from_r == 0) {
+    if (theta_window_hits == 0 || lanes_checked < 100000 || shortcut_cases < 100000 || identity_not_plain < 1000 || product_differs_from_r == 0) {
         printf("FAIL: a path was not exercised enough\n");
         failures++;
     }

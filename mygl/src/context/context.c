@@ -9,6 +9,7 @@
 static void init_stack(struct matrix_stack *s, int max_depth)
 {
     s->depth = 0;
+    s->top = &s->stack[0];
     s->max_depth = max_depth;
     matrix_init(&s->stack[0]);
 }

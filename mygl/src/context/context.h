@@ -38,9 +38,10 @@ struct matrix_stack {
     int depth;       /* index of the top; GL's *_STACK_DEPTH is depth + 1 */
     int max_depth;   /* GL_MAX_*_STACK_DEPTH */
     GLenum dirty_state; /* which derived state a change invalidates */
+    struct gl_matrix *top;   /* &stack[depth], kept with depth (context.c, glPushMatrix, glPopMatrix) */
 };
 
-static inline struct gl_matrix *stack_top(struct matrix_stack *s) { return &s->stack[s->depth]; }
+static inline struct gl_matrix *stack_top(struct matrix_stack *s) { return s->top; }
 
 /* Transform and viewport state. */
 struct transform_state {

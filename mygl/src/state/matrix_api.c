@@ -183,6 +183,7 @@ GLAPI void GLAPIENTRY glPushMatrix(void)
         matrix_analyse(top);
     s->stack[s->depth + 1] = *top;
     s->depth++;
+    s->top = &s->stack[s->depth];
 }
 
 GLAPI void GLAPIENTRY glPopMatrix(void)
@@ -195,6 +196,7 @@ GLAPI void GLAPIENTRY glPopMatrix(void)
     }
     FLUSH_VERTICES(ctx);
     s->depth--;
+    s->top = &s->stack[s->depth];
     matrix_changed(ctx, s);
 }
 

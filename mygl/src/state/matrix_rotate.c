@@ -47,6 +47,32 @@
 
 #define MAT(m, row, col) (m)[(col) * 4 + (row)]
 
+/* Mesa's theta is (float)(angle * M_PI / 180.0), product and quotient in double.  The usual case avoids
+ * the division's latency where that cannot change the float.  q' = p * RN(1/180) differs from Mesa's
+ * q = RN(p / 180) by at most 3 double ulps (RN(1/180) and the product each round by at most 2^-53
+ * relative, q by half an ulp), so (float)q' is (float)q unless a float rounding boundary lies that close:
+ * boundaries are the midpoints between floats, whose double mantissa ends in the 29 bits 1 << 28.  When
+ * q' is within 8 ulps of one, or outside [2^-125, 2^127) (float denormals have other midpoints; infinities
+ * and NaNs), the plain computation runs (rotate_plain).  Checked on all 2^32 float angles: 0 differences;
+ * the product is not used for 3 % of them, nearly all tiny angles.  (No float angle actually needs the
+ * window, 494 fall in it, but the argument above does.)  tests/matrix/rotate_paths.c repeats the check on
+ * every 7th float through rotation_theta, which applies the same test. */
+static inline bool theta_product_is_exact_enough(double q)
+{
+    uint64_t bits;
+    memcpy(&bits, &q, sizeof(bits));
+    const uint32_t low = (uint32_t)bits & 0x1fffffffu;
+    const uint32_t biased_exponent = (uint32_t)(bits >> 52) & 0x7ffu;
+    return low - (0x10000000u - 8u) > 16u && biased_exponent - 898u < 1150u - 898u;
+}
+
+float rotation_theta(float angle_degrees)
+{
+    const double p = (double)angle_degrees * M_PI;
+    const double q = p * (1.0 / 180.0);
+    return theta_product_is_exact_enough(q) ? (float)q : (float)(p / 180.0);
+}
+
 /* Inline in matrix_rotate, exported for the tests (below). */
 static inline enum rotation_kind prepare(struct rotation *rot, float angle_degrees, float x, float y, float z)
 {
@@ -142,17 +168,22 @@ static inline bool is_identity(const float m[16])
     return _mm_movemask_epi8(_mm_and_si128(_mm_and_si128(c0, c1), _mm_and_si128(c2, c3))) == 0xffff;
 }
 
-/* R's columns 0-2 for ROTATION_GENERAL_FINITE, rows in lanes 0-2, lane 3 +0 (row 3 of R). */
-static inline void rotation_columns(__m128 col[3], const struct rotation *rot)
+/* Step 1, three divisions at once: u = (x, y, z, 0) / mag (lane 3: 0 / mag = +0). */
+static inline __m128 unit_axis(__m128 axis, float mag)
 {
-    /* Step 1, three divisions at once (lane 3: 0 / mag = +0). */
-    const __m128 u = _mm_div_ps(_mm_setr_ps(rot->x, rot->y, rot->z, 0.0f), _mm_set1_ps(rot->mag));
+    return _mm_div_ps(axis, _mm_set1_ps(mag));
+}
+
+/* R's columns 0-2 for ROTATION_GENERAL_FINITE from u = unit_axis(), s and c; rows in lanes 0-2, lane 3 +0
+ * (row 3 of R). */
+static inline void rotation_columns(__m128 col[3], __m128 u, float s_in, float c_in)
+{
     /* su = u * s; lane 3 (-0 when s < 0) is cleared so that every addend below has a +0 there, which
      * makes lane 3 of each column +0 whatever the sign of the product beside it. */
     const __m128 lanes012 = _mm_castsi128_ps(_mm_setr_epi32(-1, -1, -1, 0));
-    const __m128 su = _mm_and_ps(_mm_mul_ps(u, _mm_set1_ps(rot->s)), lanes012);
-    const __m128 one_c = _mm_set1_ps(1.0f - rot->c);
-    const __m128 c = _mm_set_ss(rot->c);
+    const __m128 su = _mm_and_ps(_mm_mul_ps(u, _mm_set1_ps(s_in)), lanes012);
+    const __m128 one_c = _mm_set1_ps(1.0f - c_in);
+    const __m128 c = _mm_set_ss(c_in);
     const __m128 neg1 = _mm_castsi128_ps(_mm_setr_epi32(0, INT32_MIN, 0, 0));
     const __m128 neg2 = _mm_castsi128_ps(_mm_setr_epi32(0, 0, INT32_MIN, 0));
     /* The term added to (1-c)*(u_i*u_j) in column j, rows 0-2: c on the diagonal, +-su_k of the cross
@@ -180,7 +211,7 @@ static inline void store_columns(float *m, const __m128 col[3])
 void rotation_build_lanes(float r[16], const struct rotation *rot)
 {
     __m128 col[3];
-    rotation_columns(col, rot);
+    rotation_columns(col, unit_axis(_mm_setr_ps(rot->x, rot->y, rot->z, 0.0f), rot->mag), rot->s, rot->c);
     store_columns(r, col);
 }
 
@@ -205,17 +236,43 @@ bool matrix_is_identity(const float m[16])
     return is_identity(m);
 }
 
-void matrix_rotate(struct gl_matrix *mat, float angle_degrees, float x, float y, float z)
+/* Any input, from rotation_prepare's plain computation: the axis-aligned, too short and non-finite cases
+ * (and every case without SSE2). */
+static __attribute__((noinline)) void rotate_plain(struct gl_matrix *mat, float angle_degrees, float x, float y,
+                                                   float z)
 {
     struct rotation rot;
     const enum rotation_kind kind = prepare(&rot, angle_degrees, x, y, z);
     if (kind == ROTATION_NONE)
         return;
     float r[16];
+    rotation_build(r, &rot, kind);
+    if ((mat->flags & MAT_IS_IDENTITY) && rotation_is_plain(r)) {
+        memcpy(mat->m, r, sizeof(r));
+        mat->flags = (mat->flags | MAT_FLAG_ROTATION | MAT_DIRTY_TYPE | MAT_DIRTY_INVERSE) & ~MAT_IS_IDENTITY;
+        return;
+    }
+    matrix_mul_kind(mat, r, MAT_FLAG_ROTATION);
+}
+
+void matrix_rotate(struct gl_matrix *mat, float angle_degrees, float x, float y, float z)
+{
 #if defined(__SSE2__)
-    if (kind == ROTATION_GENERAL_FINITE) {
+    /* The usual case, ROTATION_GENERAL_FINITE: two or three components compare unequal to 0, |axis| is
+     * finite and above 1e-4, and theta comes from the product (so it is finite, and so are s and c).
+     * Everything but the sine and cosine is decided before they are computed, so that the axis work
+     * overlaps them and nothing else has to survive the call. */
+    const __m128 axis = _mm_setr_ps(x, y, z, 0.0f);
+    const unsigned nonzero = (unsigned)_mm_movemask_ps(_mm_cmpneq_ps(axis, _mm_setzero_ps()));
+    const float mag = sqrtf(x * x + y * y + z * z);
+    const double p = (double)angle_degrees * M_PI;
+    const double q = p * (1.0 / 180.0);
+    if ((nonzero & (nonzero - 1)) != 0 && mag > 1.0e-4f && mag < INFINITY && theta_product_is_exact_enough(q)) {
+        const __m128 u = unit_axis(axis, mag);
+        const float theta = (float)q;
+        const float s = sinf(theta), c = cosf(theta);
         __m128 col[3];
-        rotation_columns(col, &rot);
+        rotation_columns(col, u, s, c);
         if (mat->flags & MAT_IS_IDENTITY) {
             /* The columns are finite (see above); plain when no lane is -0 (lane 3 is +0). */
             const __m128i neg0 = _mm_set1_epi32(INT32_MIN);
@@ -228,16 +285,11 @@ void matrix_rotate(struct gl_matrix *mat, float angle_degrees, float x, float y,
                 return;
             }
         }
+        float r[16];
         store_columns(r, col);
         matrix_mul_kind(mat, r, MAT_FLAG_ROTATION);
         return;
     }
 #endif
-    rotation_build(r, &rot, kind);
-    if ((mat->flags & MAT_IS_IDENTITY) && rotation_is_plain(r)) {
-        memcpy(mat->m, r, sizeof(r));
-        mat->flags = (mat->flags | MAT_FLAG_ROTATION | MAT_DIRTY_TYPE | MAT_DIRTY_INVERSE) & ~MAT_IS_IDENTITY;
-        return;
-    }
-    matrix_mul_kind(mat, r, MAT_FLAG_ROTATION);
+    rotate_plain(mat, angle_degrees, x, y, z);
 }

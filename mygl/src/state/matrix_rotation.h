@@ -3,6 +3,7 @@
  * fast paths bit-identical to the plain computation (tests/matrix/rotate_paths.c).
  *
  *   rotation_prepare       — sine, cosine and which way R is built (Mesa's tests, in Mesa's order)
+ *   rotation_theta         — the angle in radians as matrix_rotate's usual case computes it
  *   rotation_build         — R as a 4x4 matrix, scalar: the reference for every input
  *   rotation_build_lanes   — the same R four lanes at a time (ROTATION_GENERAL_FINITE only)
  *   matrix_is_identity     — the 16 floats are bitwise the identity's
@@ -26,6 +27,8 @@ struct rotation {
     float mag;         /* sqrtf((x*x + y*y) + z*z), for the general kinds */
 };
 
+/* (float)((double)angle_degrees * M_PI / 180.0), bit for bit, mostly without the division. */
+float rotation_theta(float angle_degrees);
 enum rotation_kind rotation_prepare(struct rotation *rot, float angle_degrees, float x, float y, float z);
 /* R for any kind but ROTATION_NONE, element by element as Mesa computes it. */
 void rotation_build(float r[16], const struct rotation *rot, enum rotation_kind kind);
