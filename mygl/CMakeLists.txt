@@ -14,7 +14,8 @@ set(MYGL_GENERATED
   ${MYGL_GENERATED_DIR}/generated/exec_names.h
   ${MYGL_GENERATED_DIR}/generated/api_wrappers.c
   ${MYGL_GENERATED_DIR}/generated/dlist_opcodes.h
-  ${MYGL_GENERATED_DIR}/generated/dlist_save_protos.h)
+  ${MYGL_GENERATED_DIR}/generated/dlist_save_protos.h
+  ${MYGL_GENERATED_DIR}/generated/exec_ctx.h)
 add_custom_command(
   OUTPUT ${MYGL_GENERATED}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${MYGL_GENERATED_DIR}/generated

@@ -5,6 +5,7 @@
  * matrix already there change nothing (and so do not end the pending batch of vertices).
  */
 #include "context/context.h"
+#include "generated/exec_ctx.h"
 
 #include <string.h>
 
@@ -52,11 +53,19 @@ GLAPI void GLAPIENTRY glMatrixMode(GLenum mode)
     ctx->transform.matrix_mode = mode;
 }
 
-GLAPI void GLAPIENTRY glLoadIdentity(void)
+/* glLoadIdentity with the context its exported wrapper fetched (api/gen_api.py, CTX_ENTRY). */
+void exec_ctx_glLoadIdentity(struct gl_context *ctx)
 {
-    GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    if (!context_outside_begin_end(ctx))
+        return;
     FLUSH_VERTICES(ctx);
     matrix_set_identity(stack_top(changing_stack(ctx)));
+}
+
+GLAPI void GLAPIENTRY glLoadIdentity(void)
+{
+    GET_CONTEXT(ctx);
+    exec_ctx_glLoadIdentity(ctx);
 }
 
 static void load_matrix(struct gl_context *ctx, const GLfloat *m)
@@ -200,13 +209,21 @@ GLAPI void GLAPIENTRY glPopMatrix(void)
     matrix_changed(ctx, s);
 }
 
-GLAPI void GLAPIENTRY glRotatef(GLfloat angle, GLfloat x, GLfloat y, GLfloat z)
+/* glRotatef with the context its exported wrapper fetched (api/gen_api.py, CTX_ENTRY). */
+void exec_ctx_glRotatef(struct gl_context *ctx, GLfloat angle, GLfloat x, GLfloat y, GLfloat z)
 {
-    GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    if (!context_outside_begin_end(ctx))
+        return;
     if (angle == 0.0f)
         return;
     FLUSH_VERTICES(ctx);
     matrix_rotate(stack_top(changing_stack(ctx)), angle, x, y, z);
+}
+
+GLAPI void GLAPIENTRY glRotatef(GLfloat angle, GLfloat x, GLfloat y, GLfloat z)
+{
+    GET_CONTEXT(ctx);
+    exec_ctx_glRotatef(ctx, angle, x, y, z);
 }
 
 GLAPI void GLAPIENTRY glRotated(GLdouble angle, GLdouble x, GLdouble y, GLdouble z)
