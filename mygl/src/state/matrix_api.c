@@ -53,12 +53,29 @@ GLAPI void GLAPIENTRY glMatrixMode(GLenum mode)
     ctx->transform.matrix_mode = mode;
 }
 
+/* glLoadIdentity and glRotatef after drawing what is pending: out of line, so that their usual path
+ * (nothing pending) makes no call and needs no stack frame. */
+static __attribute__((noinline)) void load_identity_flushing(struct gl_context *ctx)
+{
+    immediate_flush(ctx);
+    matrix_set_identity(stack_top(changing_stack(ctx)));
+}
+
+static __attribute__((noinline)) void rotate_flushing(struct gl_context *ctx, float angle, float x, float y, float z)
+{
+    immediate_flush(ctx);
+    matrix_rotate(stack_top(changing_stack(ctx)), angle, x, y, z);
+}
+
 /* glLoadIdentity with the context its exported wrapper fetched (api/gen_api.py, CTX_ENTRY). */
 void exec_ctx_glLoadIdentity(struct gl_context *ctx)
 {
     if (!context_outside_begin_end(ctx))
         return;
-    FLUSH_VERTICES(ctx);
+    if (!immediate_flush_is_noop(ctx)) {   /* FLUSH_VERTICES */
+        load_identity_flushing(ctx);
+        return;
+    }
     matrix_set_identity(stack_top(changing_stack(ctx)));
 }
 
@@ -216,7 +233,10 @@ void exec_ctx_glRotatef(struct gl_context *ctx, GLfloat angle, GLfloat x, GLfloa
         return;
     if (angle == 0.0f)
         return;
-    FLUSH_VERTICES(ctx);
+    if (!immediate_flush_is_noop(ctx)) {   /* FLUSH_VERTICES */
+        rotate_flushing(ctx, angle, x, y, z);
+        return;
+    }
     matrix_rotate(stack_top(changing_stack(ctx)), angle, x, y, z);
 }
 
