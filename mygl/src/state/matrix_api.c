@@ -5,6 +5,7 @@
  * matrix already there change nothing (and so do not end the pending batch of vertices).
  */
 #include "context/context.h"
+#include "generated/exec_ctx.h"
 
 #include <string.h>
 
@@ -25,6 +26,23 @@ static void matrix_changed(struct gl_context *ctx, struct matrix_stack *s)
         ctx->transform.mvp_dirty = true;
 }
 
+/* The current stack, for a call that is about to change its top: the derived state is marked first
+ * (nothing reads the mark before the change is done).  One test for the usual GL_MODELVIEW; glMatrixMode
+ * only ever stores the three valid modes. */
+static inline struct matrix_stack *changing_stack(struct gl_context *ctx)
+{
+    struct transform_state *t = &ctx->transform;
+    if (__builtin_expect(t->matrix_mode == GL_MODELVIEW, 1)) {
+        t->mvp_dirty = true;
+        return &t->modelview;
+    }
+    if (t->matrix_mode == GL_PROJECTION) {
+        t->mvp_dirty = true;
+        return &t->projection;
+    }
+    return &t->texture[t->active_texture];
+}
+
 GLAPI void GLAPIENTRY glMatrixMode(GLenum mode)
 {
     GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
@@ -35,13 +53,36 @@ GLAPI void GLAPIENTRY glMatrixMode(GLenum mode)
     ctx->transform.matrix_mode = mode;
 }
 
+/* glLoadIdentity and glRotatef after drawing what is pending: out of line, so that their usual path
+ * (nothing pending) makes no call and needs no stack frame. */
+static __attribute__((noinline)) void load_identity_flushing(struct gl_context *ctx)
+{
+    immediate_flush(ctx);
+    matrix_set_identity(stack_top(changing_stack(ctx)));
+}
+
+static __attribute__((noinline)) void rotate_flushing(struct gl_context *ctx, float angle, float x, float y, float z)
+{
+    immediate_flush(ctx);
+    matrix_rotate(stack_top(changing_stack(ctx)), angle, x, y, z);
+}
+
+/* glLoadIdentity with the context its exported wrapper fetched (api/gen_api.py, CTX_ENTRY). */
+void exec_ctx_glLoadIdentity(struct gl_context *ctx)
+{
+    if (!context_outside_begin_end(ctx))
+        return;
+    if (!immediate_flush_is_noop(ctx)) {   /* FLUSH_VERTICES */
+        load_identity_flushing(ctx);
+        return;
+    }
+    matrix_set_identity(stack_top(changing_stack(ctx)));
+}
+
 GLAPI void GLAPIENTRY glLoadIdentity(void)
 {
-    GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
-    FLUSH_VERTICES(ctx);
-    struct matrix_stack *s = current_stack(ctx);
-    matrix_set_identity(stack_top(s));
-    matrix_changed(ctx, s);
+    GET_CONTEXT(ctx);
+    exec_ctx_glLoadIdentity(ctx);
 }
 
 static void load_matrix(struct gl_context *ctx, const GLfloat *m)
@@ -168,6 +209,7 @@ GLAPI void GLAPIENTRY glPushMatrix(void)
         matrix_analyse(top);
     s->stack[s->depth + 1] = *top;
     s->depth++;
+    s->top = &s->stack[s->depth];
 }
 
 GLAPI void GLAPIENTRY glPopMatrix(void)
@@ -180,18 +222,28 @@ GLAPI void GLAPIENTRY glPopMatrix(void)
     }
     FLUSH_VERTICES(ctx);
     s->depth--;
+    s->top = &s->stack[s->depth];
     matrix_changed(ctx, s);
+}
+
+/* glRotatef with the context its exported wrapper fetched (api/gen_api.py, CTX_ENTRY). */
+void exec_ctx_glRotatef(struct gl_context *ctx, GLfloat angle, GLfloat x, GLfloat y, GLfloat z)
+{
+    if (!context_outside_begin_end(ctx))
+        return;
+    if (angle == 0.0f)
+        return;
+    if (!immediate_flush_is_noop(ctx)) {   /* FLUSH_VERTICES */
+        rotate_flushing(ctx, angle, x, y, z);
+        return;
+    }
+    matrix_rotate(stack_top(changing_stack(ctx)), angle, x, y, z);
 }
 
 GLAPI void GLAPIENTRY glRotatef(GLfloat angle, GLfloat x, GLfloat y, GLfloat z)
 {
-    GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
-    if (angle == 0.0f)
-        return;
-    FLUSH_VERTICES(ctx);
-    struct matrix_stack *s = current_stack(ctx);
-    matrix_rotate(stack_top(s), angle, x, y, z);
-    matrix_changed(ctx, s);
+    GET_CONTEXT(ctx);
+    exec_ctx_glRotatef(ctx, angle, x, y, z);
 }
 
 GLAPI void GLAPIENTRY glRotated(GLdouble angle, GLdouble x, GLdouble y, GLdouble z)
@@ -203,9 +255,7 @@ GLAPI void GLAPIENTRY glTranslatef(GLfloat x, GLfloat y, GLfloat z)
 {
     GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     FLUSH_VERTICES(ctx);
-    struct matrix_stack *s = current_stack(ctx);
-    matrix_translate(stack_top(s), x, y, z);
-    matrix_changed(ctx, s);
+    matrix_translate(stack_top(changing_stack(ctx)), x, y, z);
 }
 
 GLAPI void GLAPIENTRY glTranslated(GLdouble x, GLdouble y, GLdouble z)
@@ -217,9 +267,7 @@ GLAPI void GLAPIENTRY glScalef(GLfloat x, GLfloat y, GLfloat z)
 {
     GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     FLUSH_VERTICES(ctx);
-    struct matrix_stack *s = current_stack(ctx);
-    matrix_scale(stack_top(s), x, y, z);
-    matrix_changed(ctx, s);
+    matrix_scale(stack_top(changing_stack(ctx)), x, y, z);
 }
 
 GLAPI void GLAPIENTRY glScaled(GLdouble x, GLdouble y, GLdouble z)
@@ -239,9 +287,7 @@ GLAPI void GLAPIENTRY glFrustum(GLdouble left, GLdouble right, GLdouble bottom, 
         return;
     }
     FLUSH_VERTICES(ctx);
-    struct matrix_stack *s = current_stack(ctx);
-    matrix_frustum(stack_top(s), l, r, b, t, n, f);
-    matrix_changed(ctx, s);
+    matrix_frustum(stack_top(changing_stack(ctx)), l, r, b, t, n, f);
 }
 
 GLAPI void GLAPIENTRY glOrtho(GLdouble left, GLdouble right, GLdouble bottom, GLdouble top,
@@ -255,7 +301,5 @@ GLAPI void GLAPIENTRY glOrtho(GLdouble left, GLdouble right, GLdouble bottom, GL
         return;
     }
     FLUSH_VERTICES(ctx);
-    struct matrix_stack *s = current_stack(ctx);
-    matrix_ortho(stack_top(s), l, r, b, t, n, f);
-    matrix_changed(ctx, s);
+    matrix_ortho(stack_top(changing_stack(ctx)), l, r, b, t, n, f);
 }
