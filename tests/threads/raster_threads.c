@@ -19,8 +19,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define W 301   /* odd sizes: bands do not divide the rows evenly */
-#define H 203
+#define W 481   /* odd sizes: bands do not divide the rows evenly; large enough for triangles of
+                 * TRI_PARALLEL_MIN_PIXELS (rasterize/triangle.c) */
+#define H 321
 
 struct frame {
     unsigned char color[W * H * 4];

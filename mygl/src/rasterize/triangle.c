@@ -482,8 +482,12 @@ static void tri_job_shade(const struct tri_job *t, struct span *sp, int64_t y0, 
 
 /* Rows are dealt out in bands of TRI_BAND_ROWS, band b to worker b % workers: each framebuffer row
  * belongs to one worker, so the pixels and the order in which each is written do not depend on the
- * thread count.  A band is an even number of rows, keeping each 2x2 quad's two rows together. */
-enum { TRI_BAND_ROWS = 8, TRI_PARALLEL_MIN_PIXELS = 4096 };
+ * thread count.  A band is an even number of rows, keeping each 2x2 quad's two rows together.
+ * Only a triangle whose box has at least TRI_PARALLEL_MIN_PIXELS is split: a fork-join costs tens of
+ * microseconds on a busy machine (measured, default threads on 2 vCPUs: with 4 096 the 256x256 cube took
+ * 156 us a frame against 50 us on one thread, with 16 384 92 us, with 65 536 52 us, while 1024x1024 fill
+ * still went from 99 ms to 54 ms). */
+enum { TRI_BAND_ROWS = 8, TRI_PARALLEL_MIN_PIXELS = 65536 };
 
 static void tri_job_worker(void *arg, int worker, int workers, struct span *sp)
 {
