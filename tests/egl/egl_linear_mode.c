@@ -182,7 +182,6 @@ int main(void)
     for (int p = 0; p < PRIMITIVE_COUNT; p++) {
         if (!render(d, 0, (enum primitive)p, no_depth) || !render(d, 16, (enum primitive)p, z16)) {
             printf("egl_linear_mode: FAIL: no llvmpipe pbuffer context (RGBA8, depth 0 and 16)\n");
-            eglTerminate(d);
             return 1;
         }
         const int differ = count_differing(no_depth, z16);
@@ -202,6 +201,8 @@ int main(void)
             failures++;
         }
     }
-    eglTerminate(d);
+    /* The display is left to the process exit, as the scene runner leaves it: eglTerminate unloads the
+     * dri driver, and LeakSanitizer can then no longer name the module of Mesa's own leaks, so
+     * tests/lsan.supp (swrast_dri.so, libEGL_mesa.so) no longer matches them. */
     return failures ? 1 : 0;
 }
