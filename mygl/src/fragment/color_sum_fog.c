@@ -63,9 +63,14 @@ static void fog(const struct fog_state *fs, struct span *sp)
     }
 }
 
+bool fragment_color_sum_on(const struct gl_context *ctx)
+{
+    return ctx->lighting.enabled && ctx->lighting.color_control == GL_SEPARATE_SPECULAR_COLOR;
+}
+
 void fragment_color_sum_fog(struct gl_context *ctx, struct span *sp)
 {
-    const bool sum = ctx->lighting.enabled && ctx->lighting.color_control == GL_SEPARATE_SPECULAR_COLOR;
+    const bool sum = fragment_color_sum_on(ctx);
     if (sum)
         color_sum(sp);
     if (ctx->fog.enabled)

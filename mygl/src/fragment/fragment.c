@@ -31,12 +31,11 @@ bool fragment_early_depth_ok(const struct gl_context *ctx)
 bool fragment_direct_rgba8_ok(const struct gl_context *ctx)
 {
     const struct fragops_state *o = &ctx->ops;
-    const unsigned all_units = ((VARYMASK_TEX0 << MYGL_MAX_TEXTURE_UNITS) - 1u) & ~(VARYMASK_TEX0 - 1u);
     const GLboolean *mask = o->color_mask;
     return ctx->fb.color_type == FB_COLOR_UNORM8 && fragment_early_depth_ok(ctx) &&
-           (ctx->draw.vary_mask & VARYMASK_COLOR0) && !(ctx->draw.vary_mask & all_units) &&   /* no texturing */
+           (ctx->draw.vary_mask & VARYMASK_COLOR0) && !(ctx->draw.vary_mask & VARYMASK_TEX_ALL) &&   /* no texturing */
            !ctx->fog.enabled &&
-           !(ctx->lighting.enabled && ctx->lighting.color_control == GL_SEPARATE_SPECULAR_COLOR) &&   /* no colour sum */
+           !fragment_color_sum_on(ctx) &&
            !o->scissor_test && !(o->stencil_test && ctx->fb.stencil) && !ctx->queries.active &&
            mask[0] && mask[1] && mask[2] && mask[3] && ctx->misc.draw_buffer != GL_NONE && !o->color_logic_op &&
            !o->blend;

@@ -26,6 +26,7 @@ bool fragment_early_tests(struct gl_context *ctx, struct span *sp);
 
 /* Stages (each ignores fragments whose live flag is 0). */
 void fragment_color_sum_fog(struct gl_context *ctx, struct span *sp);   /* color_sum_fog.c */
+bool fragment_color_sum_on(const struct gl_context *ctx);               /* the separate specular sum runs */
 void fragment_smooth_coverage(struct gl_context *ctx, struct span *sp); /* smooth_coverage.c */
 void fragment_scissor(struct gl_context *ctx, struct span *sp);         /* scissor_alpha.c */
 void fragment_polygon_stipple(struct gl_context *ctx, struct span *sp);

@@ -20,9 +20,6 @@
 #include <math.h>
 #include <string.h>
 #include <wchar.h>
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 static float clampf01(float v)
 {
@@ -30,7 +27,7 @@ static float clampf01(float v)
 }
 
 /* n copies of a 32-bit value (memset when its bytes are equal; else wmemset where wchar_t is 32 bits,
- * as on glibc, whose wmemset uses the CPU's widest stores; else 16-byte stores). */
+ * as on glibc, whose wmemset uses the CPU's widest stores; else a plain loop). */
 static void fill32(uint32_t *p, uint32_t v, size_t n)
 {
     if ((v & 0xffu) * 0x01010101u == v) {
@@ -43,13 +40,7 @@ static void fill32(uint32_t *p, uint32_t v, size_t n)
         wmemset((wchar_t *)(void *)p, wv, n);
         return;
     }
-    size_t i = 0;
-#if defined(__SSE2__)
-    const __m128i vv = _mm_set1_epi32((int)v);
-    for (; i + 4 <= n; i += 4)
-        _mm_storeu_si128((__m128i *)(p + i), vv);
-#endif
-    for (; i < n; i++)
+    for (size_t i = 0; i < n; i++)
         p[i] = v;
 }
 

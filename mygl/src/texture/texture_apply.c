@@ -93,8 +93,7 @@ static void combine(GLenum mode, GLenum base, const float cc[4], const float ct[
 
 void fragment_texture(struct gl_context *ctx, struct span *sp)
 {
-    const unsigned all_units = ((VARYMASK_TEX0 << MYGL_MAX_TEXTURE_UNITS) - 1u) & ~(VARYMASK_TEX0 - 1u);
-    if (!(sp->vary_mask & all_units))   /* no texture coordinates: texturing is off for this draw */
+    if (!(sp->vary_mask & VARYMASK_TEX_ALL))   /* no texture coordinates: texturing is off for this draw */
         return;
     for (int u = 0; u < MYGL_MAX_TEXTURE_UNITS; u++) {
         if (!(sp->vary_mask & (VARYMASK_TEX0 << u)))

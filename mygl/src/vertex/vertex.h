@@ -41,6 +41,8 @@ enum {
     VARYMASK_FOG = 1u << 4,
     VARYMASK_TEX0 = 1u << 5,                /* unit u: VARYMASK_TEX0 << u */
     VARYMASK_AA = 1u << (VARY_AA / 4),      /* only while drawing smooth points and lines */
+    /* every texture unit's coordinates */
+    VARYMASK_TEX_ALL = ((VARYMASK_TEX0 << MYGL_MAX_TEXTURE_UNITS) - 1u) & ~(VARYMASK_TEX0 - 1u),
 };
 
 /* Vertex inputs, for tracking which ones vary within a draw. */
