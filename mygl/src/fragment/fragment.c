@@ -11,6 +11,7 @@
 #include "fragment/fragment.h"
 #include "context/context.h"
 #include "fragment/occlusion_query.h"
+#include "framebuffer/deferred_clear.h"
 #include "vertex/draw_pipe.h"
 #include "rasterize/span_kernels.h"
 
@@ -43,6 +44,7 @@ bool fragment_direct_rgba8_ok(const struct gl_context *ctx)
 
 bool fragment_early_tests(struct gl_context *ctx, struct span *sp)
 {
+    framebuffer_resolve(&ctx->fb);
     sp->early_tested = true;
     fragment_scissor(ctx, sp);
     fragment_depth_stencil(ctx, sp);
@@ -54,6 +56,7 @@ bool fragment_early_tests(struct gl_context *ctx, struct span *sp)
 
 void fragment_process_span(struct gl_context *ctx, struct span *sp)
 {
+    framebuffer_resolve(&ctx->fb);   /* a no-op on the rasterizer threads: raster_triangle resolved */
     /* 1. texture application      (GL 1.5 §3.8) */
     fragment_texture(ctx, sp);
     /* 2. colour sum and fog       (§3.9, §3.10) */

@@ -17,6 +17,7 @@
 #include "pixel/pixel_path.h"
 #include "fragment/fragment.h"
 #include "framebuffer/color_wide.h"
+#include "framebuffer/deferred_clear.h"
 
 static float clampf(float v, float lo, float hi)
 {
@@ -112,6 +113,7 @@ GLAPI void GLAPIENTRY glAccum(GLenum op, GLfloat value)
     }
     FLUSH_VERTICES(ctx);
     bitmap_cache_flush(ctx);
+    framebuffer_resolve(fb);
     int r[4];
     fragment_scissor_rect(ctx, r);
     const GLboolean *cm = ctx->ops.color_mask;

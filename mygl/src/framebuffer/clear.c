@@ -16,32 +16,15 @@
 #include "fragment/fragment.h"
 #include "framebuffer/accum.h"
 #include "framebuffer/color_wide.h"
+#include "framebuffer/deferred_clear.h"
+#include "framebuffer/fill32.h"
 
 #include <math.h>
 #include <string.h>
-#include <wchar.h>
 
 static float clampf01(float v)
 {
     return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
-}
-
-/* n copies of a 32-bit value (memset when its bytes are equal; else wmemset where wchar_t is 32 bits,
- * as on glibc, whose wmemset uses the CPU's widest stores; else a plain loop). */
-static void fill32(uint32_t *p, uint32_t v, size_t n)
-{
-    if ((v & 0xffu) * 0x01010101u == v) {
-        memset(p, (int)(v & 0xffu), n * 4);
-        return;
-    }
-    if (sizeof(wchar_t) == sizeof(uint32_t)) {
-        wchar_t wv;
-        memcpy(&wv, &v, sizeof(wv));   /* the same 32 bits, whatever wchar_t's signedness */
-        wmemset((wchar_t *)(void *)p, wv, n);
-        return;
-    }
-    for (size_t i = 0; i < n; i++)
-        p[i] = v;
 }
 
 static uint32_t quad_clear_depth(const struct framebuffer *fb, double d)
@@ -86,13 +69,30 @@ GLAPI void GLAPIENTRY glClear(GLbitfield mask)
     const size_t w = (size_t)fb->width;
 
     const GLboolean *cm = o->color_mask;
-    if ((mask & GL_COLOR_BUFFER_BIT) && (cm[0] || cm[1] || cm[2] || cm[3]) && fb->color_type != FB_COLOR_UNORM8) {
+    const unsigned wmask = o->stencil[0].write_mask & 0xffu;
+    const bool clear_color = (mask & GL_COLOR_BUFFER_BIT) && (cm[0] || cm[1] || cm[2] || cm[3]);
+    const bool clear_stencil = (mask & GL_STENCIL_BUFFER_BIT) && fb->stencil && wmask != 0;
+    const bool clear_depth = (mask & GL_DEPTH_BUFFER_BIT) && fb->depth && ctx->fragment.depth_mask;
+    const bool stencil_quad = clear_stencil && (scissored || wmask != 0xffu);
+    /* Whole-buffer clears of RGBA8 colour and of depth are deferred (deferred_clear.h); a partial one
+     * first fills what earlier deferred clears still owe. */
+    const bool defer_color = clear_color && fb->color_type == FB_COLOR_UNORM8 && cm[0] && cm[1] && cm[2] && cm[3] &&
+                             !scissored;
+    const bool defer_depth = clear_depth && !scissored && !stencil_quad;
+    if ((clear_color && !defer_color) || (clear_depth && !defer_depth))
+        framebuffer_resolve(fb);
+
+    if (clear_color && fb->color_type != FB_COLOR_UNORM8) {
         clear_wide(fb, ctx->clear.color, cm, r);
-    } else if ((mask & GL_COLOR_BUFFER_BIT) && (cm[0] || cm[1] || cm[2] || cm[3])) {
+    } else if (clear_color) {
         unsigned char px[4];
         for (int k = 0; k < 4; k++)
             px[k] = float_to_unorm8(clampf01(ctx->clear.color[k]));
-        if (cm[0] && cm[1] && cm[2] && cm[3]) {
+        if (defer_color) {
+            uint32_t v;
+            memcpy(&v, px, 4);
+            framebuffer_defer_clear(fb, FB_PENDING_COLOR, v, 0);
+        } else if (cm[0] && cm[1] && cm[2] && cm[3]) {
             uint32_t v;
             memcpy(&v, px, 4);
             if (r[0] == 0 && (size_t)r[2] == w)     /* whole rows: one run */
@@ -112,10 +112,6 @@ GLAPI void GLAPIENTRY glClear(GLbitfield mask)
         }
     }
 
-    const unsigned wmask = o->stencil[0].write_mask & 0xffu;
-    const bool clear_stencil = (mask & GL_STENCIL_BUFFER_BIT) && fb->stencil && wmask != 0;
-    const bool clear_depth = (mask & GL_DEPTH_BUFFER_BIT) && fb->depth && ctx->fragment.depth_mask;
-    const bool stencil_quad = clear_stencil && (scissored || wmask != 0xffu);
     if (clear_depth) {
         const double d = ctx->clear.depth;
         uint32_t z;
@@ -125,7 +121,9 @@ GLAPI void GLAPIENTRY glClear(GLbitfield mask)
             const uint32_t max = framebuffer_depth_max(fb);
             z = (uint32_t)lrint(d * (double)max);
         }
-        if (r[0] == 0 && (size_t)r[2] == w)
+        if (defer_depth)
+            framebuffer_defer_clear(fb, FB_PENDING_DEPTH, 0, z);
+        else if (r[0] == 0 && (size_t)r[2] == w)
             fill32(fb->depth + (size_t)r[1] * w, z, (size_t)(r[3] - r[1]) * w);
         else
             for (int y = r[1]; y < r[3]; y++)

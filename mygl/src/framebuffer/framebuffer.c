@@ -12,6 +12,9 @@ void framebuffer_free(struct framebuffer *fb)
     free(fb->stencil);
     free(fb->accum);
     fb->accum = NULL;
+    free(fb->row_owes);
+    fb->row_owes = NULL;
+    fb->pending_any = false;
     fb->color = NULL;
     fb->depth = NULL;
     fb->stencil = NULL;
@@ -28,7 +31,10 @@ bool framebuffer_resize(struct framebuffer *fb, int width, int height, int depth
     fb->stencil = stencil_bits ? calloc(n, 1) : NULL;
     const int wide_bpp = framebuffer_wide_bpp(color_type);
     fb->wide = wide_bpp ? calloc(n, (size_t)wide_bpp) : NULL;
-    if (!fb->color || (wide_bpp && !fb->wide) || (depth_bits && !fb->depth) || (stencil_bits && !fb->stencil)) {
+    const size_t rows = (size_t)(height > 0 ? height : 1);
+    fb->row_owes = calloc(rows, 1);
+    if (!fb->color || !fb->row_owes || (wide_bpp && !fb->wide) || (depth_bits && !fb->depth) ||
+        (stencil_bits && !fb->stencil)) {
         framebuffer_free(fb);
         return false;
     }

@@ -10,6 +10,10 @@
  *           holds its 8-bit view (each write converts, color_formats.h) for the paths that read bytes.
  *   depth   one uint32 per pixel: Z24 in the low 24 bits, or Z16 in the low 16 bits
  *   stencil one byte per pixel
+ *
+ * Deferred clears (deferred_clear.h): a whole-buffer glClear of the RGBA8 colour or of depth may only
+ * record its value; each row owing it is stored when something first touches the row, and present
+ * writes a row still owing the colour clear without reading it.
  */
 #ifndef MYGL_FRAMEBUFFER_H
 #define MYGL_FRAMEBUFFER_H
@@ -35,7 +39,15 @@ struct framebuffer {
     int16_t *accum;        /* RGBA_SNORM16 accumulation buffer (4 per pixel), NULL without one */
     int depth_bits;        /* 0, 16 or 24 */
     int stencil_bits;      /* 0 or 8 */
+    /* deferred clears (deferred_clear.c): per row the FB_PENDING_* bits of the clears it still owes;
+     * pending_any is false when no row owes one */
+    uint8_t *row_owes;
+    bool pending_any;
+    uint32_t pending_color;   /* the RGBA8 pixel the colour clear stores */
+    uint32_t pending_depth;   /* the depth value the depth clear stores */
 };
+
+enum { FB_PENDING_COLOR = 1, FB_PENDING_DEPTH = 2 };
 
 /* (Re)allocate for a size; contents start zeroed.  Returns false when out of memory. */
 bool framebuffer_resize(struct framebuffer *fb, int width, int height, int depth_bits, int stencil_bits,

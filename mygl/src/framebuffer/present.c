@@ -4,6 +4,7 @@
  */
 #include "framebuffer/present.h"
 #include "context/context.h"
+#include "framebuffer/deferred_clear.h"
 
 #include <stdint.h>
 #include <stdlib.h>
@@ -111,9 +112,10 @@ static void write_wide_row(uint8_t *dst, const struct framebuffer *fb, int fb_ro
 
 bool present_depth_copy(struct gl_context *ctx)
 {
-    const struct framebuffer *fb = &ctx->fb;
+    struct framebuffer *fb = &ctx->fb;
     if (!fb->depth)
         return false;
+    framebuffer_resolve(fb);
     const int bpv = fb->depth_bits == 16 ? 2 : 4;
     struct osmesa_binding *b = &ctx->osmesa;
     if (!b->depth_copy) {
@@ -135,6 +137,18 @@ bool present_depth_copy(struct gl_context *ctx)
     return true;
 }
 
+/* The row of the clear colour that owed columns are written from, in pieces of at most this many pixels. */
+enum { PRESENT_CLEAR_ROW = 256 };
+
+/* A row still owing the deferred colour clear (deferred_clear.h), from a row of the clear colour. */
+static void write_clear_row(uint8_t *dst, int width, GLenum format, bool streaming, const uint8_t *clear_row)
+{
+    const size_t dst_bpp = format == OSMESA_RGB ? 3 : 4;
+    for (int x = 0; x < width; x += PRESENT_CLEAR_ROW)
+        write_row(dst + (size_t)x * dst_bpp, clear_row, width - x < PRESENT_CLEAR_ROW ? width - x : PRESENT_CLEAR_ROW,
+                  format, streaming);
+}
+
 void present_flush(struct gl_context *ctx)
 {
     immediate_flush(ctx);
@@ -142,7 +156,7 @@ void present_flush(struct gl_context *ctx)
         return;
     ctx->fb_needs_flush = false;
     const struct osmesa_binding *b = &ctx->osmesa;
-    const struct framebuffer *fb = &ctx->fb;
+    struct framebuffer *fb = &ctx->fb;
     if (b->buffer && fb->color) {
         const int width = b->width < fb->width ? b->width : fb->width;
         const int height = b->height < fb->height ? b->height : fb->height;
@@ -150,12 +164,19 @@ void present_flush(struct gl_context *ctx)
         /* Streaming stores once the frame is larger than the caches would hold with the buffers
          * rendered into (measured: 640x480 gears and 1024x1024 fill gain, a 256x256 cube does not). */
         const bool streaming = (size_t)width * (size_t)height * 4u >= PRESENT_STREAMING_BYTES;
+        const bool pending = fb->pending_any && fb->color_type == FB_COLOR_UNORM8;
+        uint32_t clear_row[PRESENT_CLEAR_ROW];
+        if (pending)
+            for (int i = 0; i < PRESENT_CLEAR_ROW; i++)
+                clear_row[i] = fb->pending_color;
         for (int gl_row = 0; gl_row < height; gl_row++) {
             const uint8_t *src = fb->color + (size_t)(fb->height - 1 - gl_row) * fb->width * 4;
             const int dst_row = b->y_up ? gl_row : height - 1 - gl_row;
             uint8_t *dst = (uint8_t *)b->buffer + (size_t)dst_row * stride;
             if (fb->color_type != FB_COLOR_UNORM8)
                 write_wide_row(dst, fb, fb->height - 1 - gl_row, width, b->format);
+            else if (pending && (fb->row_owes[fb->height - 1 - gl_row] & FB_PENDING_COLOR))
+                write_clear_row(dst, width, b->format, streaming, (const uint8_t *)clear_row);
             else
                 write_row(dst, src, width, b->format, streaming);
         }

@@ -8,6 +8,7 @@
 #include "framebuffer/read_pixels.h"
 #include "framebuffer/color_formats.h"
 #include "framebuffer/color_wide.h"
+#include "framebuffer/deferred_clear.h"
 
 #include <math.h>
 #include <string.h>
@@ -215,6 +216,7 @@ GLAPI void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei heig
         }
         FLUSH_VERTICES(ctx);
         bitmap_cache_flush(ctx);
+        framebuffer_resolve_gl_rect(&ctx->fb, x, y, width, height);
         if (pixels && ctx->fb.color)
             read_depth_stencil(ctx, x, y, width, height, format, type, pixels);
         return;
@@ -232,6 +234,7 @@ GLAPI void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei heig
     }
     FLUSH_VERTICES(ctx);
     bitmap_cache_flush(ctx);
+    framebuffer_resolve_gl_rect(&ctx->fb, x, y, width, height);
     if (!pixels || !ctx->fb.color)
         return;
 

@@ -16,6 +16,7 @@
 #include "pixel/pixel_zoom.h"
 #include "context/context.h"
 #include "fragment/fragment.h"
+#include "framebuffer/deferred_clear.h"
 #include "framebuffer/pixel_unpack.h"
 #include "framebuffer/read_pixels.h"
 #include "rasterize/polygon_stipple.h"
@@ -196,6 +197,7 @@ GLAPI void GLAPIENTRY glDrawPixels(GLsizei width, GLsizei height, GLenum format,
     if (!ctx->fb.color || !ctx->ops.raster.valid || width == 0 || height == 0 || !pixels)
         return;
     bitmap_cache_flush(ctx);
+    framebuffer_resolve(&ctx->fb);
     polygon_stipple_validate(ctx);
     struct image im = { IMAGE_COLOR, width, height, NULL, NULL, NULL };
     const size_t n = (size_t)width * (size_t)height;
@@ -291,6 +293,7 @@ GLAPI void GLAPIENTRY glCopyPixels(GLint srcx, GLint srcy, GLsizei width, GLsize
     if (!fb->color || !ctx->ops.raster.valid || width == 0 || height == 0)
         return;
     bitmap_cache_flush(ctx);
+    framebuffer_resolve(fb);
     polygon_stipple_validate(ctx);
     /* Read the whole source first (it may overlap the destination).  On llvmpipe's blit path the
      * pixels outside the buffer are dropped: the source rectangle is clipped to the buffer and the

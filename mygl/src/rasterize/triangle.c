@@ -17,6 +17,7 @@
 #include "rasterize/triangle.h"
 #include "context/context.h"
 #include "fragment/fragment.h"
+#include "framebuffer/deferred_clear.h"
 #include "rasterize/polygon_offset.h"
 #include "rasterize/span_kernels.h"
 #include "rasterize/raster_threads.h"
@@ -451,7 +452,11 @@ struct tri_job {
 static void tri_direct_runs(void *data, const struct span_run *runs, int n)
 {
     const struct tri_job *t = data;
-    const struct framebuffer *fb = &t->ctx->fb;
+    struct framebuffer *fb = &t->ctx->fb;
+    /* Deferred clears: the rows the runs are in (a row belongs to one worker, tri_job_worker). */
+    if (fb->pending_any)
+        for (int r = 0; r < n; r++)
+            framebuffer_resolve_row(fb, runs[r].y);
     SPAN_DIRECT_KERNEL(t->g->px1 - t->g->px0 + 1)(&t->ts->dk, runs, n, fb->depth, fb->color, fb->width);
 }
 
@@ -586,6 +591,10 @@ void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const stru
         }
     }
 
+    /* Deferred clears: the direct path stores the rows its runs are in (tri_direct_runs); the general
+     * path's stages may read anywhere, so everything is stored here, before any worker starts. */
+    if (!ts.direct)
+        framebuffer_resolve(&ctx->fb);
     const struct tri_job job = { ctx, &ts, &g, front };
     struct raster_pool *pool = tri_pool(ctx, g.px1 - g.px0 + 1, g.py1 - g.py0 + 1);
     if (pool)

@@ -14,6 +14,7 @@
 #include "texture/texture_format.h"
 #include "context/context.h"
 #include "framebuffer/pixel_unpack.h"
+#include "framebuffer/deferred_clear.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -249,7 +250,8 @@ static uint32_t *read_framebuffer(struct gl_context *ctx, int x, int y, int w, i
     uint32_t *out = calloc((size_t)(w > 0 ? w : 1) * (size_t)(h > 0 ? h : 1) * 4, sizeof(uint32_t));
     if (!out)
         return NULL;
-    const struct framebuffer *fb = &ctx->fb;
+    struct framebuffer *fb = &ctx->fb;
+    framebuffer_resolve_gl_rect(fb, x, y, w, h);
     for (int j = 0; j < h; j++) {
         const int gy = y + j;
         if (gy < 0 || gy >= fb->height || !fb->color)
