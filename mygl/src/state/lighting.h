@@ -8,6 +8,7 @@
  *   normal_api.c      glNormal* (vertex/)
  *   lighting_setup.c  per-draw derivation: object or eye space, light positions, half vectors
  *   lighting_shade.c  per-vertex lighting in llvmpipe's arithmetic
+ *   lighting_shade_fast.c  the same for the common case, with per-draw products (vertex/)
  */
 #ifndef MYGL_LIGHTING_H
 #define MYGL_LIGHTING_H
@@ -58,6 +59,25 @@ struct light_derived {
     GLfloat spot_dir[3];          /* normalised twice */
 };
 
+/* Per-draw values of the common-case lighting (vertex/lighting_shade_fast.c): one side, infinite
+ * viewer, no spot or attenuation, no colour material, no per-vertex material.  The light geometry is
+ * four lights a group, one lane a light; the colours are four lanes, r g b and an unused fourth. */
+#define LIGHT_GROUPS ((MYGL_MAX_LIGHTS + 3) / 4)
+struct lighting_fast {
+    bool on;
+    bool any_positional;
+    GLfloat base[4];              /* model ambient x material ambient + emission */
+    GLfloat alpha;                /* clamped material diffuse alpha */
+    GLfloat exponent;             /* shininess clamped to [-128, 128] */
+    GLfloat normal_rows[3][4];    /* the normal transform's columns: [k][j] = inverse[4j + k] */
+    GLfloat amb[MYGL_MAX_LIGHTS][4], dif[MYGL_MAX_LIGHTS][4], spe[MYGL_MAX_LIGHTS][4];   /* light x material */
+    struct {
+        GLfloat pos[3][4];        /* ld->position, lane = light */
+        GLfloat half[3][4];       /* ld->half (directional lights) */
+        GLfloat positional[4];    /* all-ones bits where the light is positional */
+    } group[LIGHT_GROUPS];
+};
+
 struct lighting_derived {
     bool eye_space;               /* ctx->_NeedEyeCoords */
     bool shininess_zero;          /* material_shininess_is_zero of the program key */
@@ -68,6 +88,7 @@ struct lighting_derived {
     unsigned cm_mask;             /* MAT_BITs taken from the vertex colour */
     int count;
     struct light_derived l[MYGL_MAX_LIGHTS];
+    struct lighting_fast fast;
 };
 
 struct lighting_state {
@@ -109,5 +130,9 @@ void lighting_prepare(struct gl_context *ctx);
 /* Per vertex: write the colour varyings; *eye_z gets the eye-space z when the lighting program
  * computed the eye position (the fog coordinate then reuses it), and the return value says so. */
 bool lighting_shade_vertex(const struct gl_context *ctx, struct vertex *v, float *eye_z);
+/* After lighting_prepare: whether the draw takes the common-case path, and its per-draw values. */
+void lighting_fast_prepare(struct gl_context *ctx);
+/* lighting_shade_vertex's results, bit for bit, where derived.fast.on. */
+bool lighting_shade_vertex_fast(const struct gl_context *ctx, struct vertex *v, float *eye_z);
 
 #endif

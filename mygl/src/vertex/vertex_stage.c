@@ -66,6 +66,7 @@ void vertex_stage_prepare(struct gl_context *ctx)
     /* Lighting and fog (state/lighting.h, state/fog.h). */
     if (ctx->lighting.enabled) {
         lighting_prepare(ctx);
+        lighting_fast_prepare(ctx);
         if (ctx->lighting.derived.separate)
             ctx->draw.vary_mask |= VARYMASK_COLOR1;
         if (ctx->lighting.derived.two_side) {
@@ -152,7 +153,8 @@ void vertex_stage_run(struct gl_context *ctx, struct vertex *verts, int count)
         float eye_z = 0.0f;
         bool have_eye_z = false;
         if (ctx->lighting.enabled)
-            have_eye_z = lighting_shade_vertex(ctx, v, &eye_z);
+            have_eye_z = ctx->lighting.derived.fast.on ? lighting_shade_vertex_fast(ctx, v, &eye_z)
+                                                       : lighting_shade_vertex(ctx, v, &eye_z);
         else
             for (int k = 0; k < 4; k++)
                 v->vary[VARY_COLOR0 + k] = clamp01(v->color[k]);
