@@ -6,9 +6,10 @@
  * Part 2: random lighting states set through the GL API of a mygl context (1-8 lights, directional and
  *         positional, random colours outside [0, 1] too, material, shininess 0 or not, separate
  *         specular, GL_NORMALIZE / GL_RESCALE_NORMAL, modelviews with and without scales), then
- *         random vertices and normals: colour varyings, eye z and return value of both functions must
- *         match.  States the fast path must refuse (two-sided, local viewer, spot, attenuation, colour
- *         material) must leave derived.fast.on false.  Same bits or both NaN (see tests/simd for why a
+ *         groups of 1-4 random vertices and normals: colour varyings, eye z and return value of both
+ *         functions must match, and the fast one must write nothing else.  States the fast path must
+ *         refuse (two-sided, local viewer, spot, attenuation, colour material) must leave
+ *         derived.fast.on false.  Same bits or both NaN (see tests/simd for why a
  *         NaN's payload is not compared). */
 #include "context/context.h"
 #include "rasterize/span_kernels.h"
@@ -188,27 +189,35 @@ static void test_lighting(struct gl_context *ctx)
         if (!expect_fast)
             continue;
         fast_states++;
-        for (int n = 0; n < 200; n++) {
-            struct vertex a;
-            memset(&a, 0, sizeof(a));
-            for (int k = 0; k < 3; k++) {
-                a.obj[k] = vertex_input(-2.0f, 2.0f);
-                a.normal[k] = vertex_input(-1.5f, 1.5f);
+        for (int iter = 0; iter < 50; iter++) {
+            const int n = 1 + (int)(rnd() % 4);
+            struct vertex a[4], b[4];
+            memset(a, 0, sizeof(a));
+            for (int i = 0; i < n; i++) {
+                for (int k = 0; k < 3; k++) {
+                    a[i].obj[k] = vertex_input(-2.0f, 2.0f);
+                    a[i].normal[k] = vertex_input(-1.5f, 1.5f);
+                }
+                a[i].obj[3] = rnd() % 4 ? 1.0f : vertex_input(-2.0f, 2.0f);
+                a[i].texcoord[0][0] = special();   /* read with the normal, not used */
             }
-            a.obj[3] = rnd() % 4 ? 1.0f : vertex_input(-2.0f, 2.0f);
-            struct vertex b = a;
-            float za = 0.0f, zb = 0.0f;
-            const bool ra = lighting_shade_vertex(ctx, &a, &za);
-            const bool rb = lighting_shade_vertex_fast(ctx, &b, &zb);
-            bool ok = ra == rb && same(za, zb);
-            for (int k = 0; k < 8; k++)
-                ok = ok && same(a.vary[VARY_COLOR0 + k], b.vary[VARY_COLOR0 + k]);
-            checked++;
-            if (!ok && failures++ < 20) {
-                fprintf(stderr, "MISMATCH state %d vertex %d: eye z %a / %a, return %d / %d\n", state, n, za,
-                        zb, ra, rb);
-                for (int k = 0; k < 8; k++)
-                    fprintf(stderr, "  vary[%d] %a / %a\n", k, a.vary[k], b.vary[k]);
+            memcpy(b, a, sizeof(a));
+            float za[4] = { 0 }, zb[4] = { 0 };
+            bool ra = false;
+            for (int i = 0; i < n; i++)
+                ra = lighting_shade_vertex(ctx, &a[i], &za[i]);
+            const bool rb = lighting_shade_vertices_fast(ctx, b, n, zb);
+            for (int i = 0; i < 4; i++) {
+                bool ok = ra == rb && (!ra || i >= n || same(za[i], zb[i]));
+                for (int k = 0; k < VARY_COUNT; k++)
+                    ok = ok && same(a[i].vary[k], b[i].vary[k]);   /* nothing else written, nor past n */
+                checked++;
+                if (!ok && failures++ < 20) {
+                    fprintf(stderr, "MISMATCH state %d vertex %d of %d: eye z %a / %a, return %d / %d\n", state, i,
+                            n, za[i], zb[i], ra, rb);
+                    for (int k = 0; k < 8; k++)
+                        fprintf(stderr, "  vary[%d] %a / %a\n", k, a[i].vary[k], b[i].vary[k]);
+                }
             }
         }
     }

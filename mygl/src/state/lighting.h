@@ -60,22 +60,23 @@ struct light_derived {
 };
 
 /* Per-draw values of the common-case lighting (vertex/lighting_shade_fast.c): one side, infinite
- * viewer, no spot or attenuation, no colour material, no per-vertex material.  The light geometry is
- * four lights a group, one lane a light; the colours are four lanes, r g b and an unused fourth. */
-#define LIGHT_GROUPS ((MYGL_MAX_LIGHTS + 3) / 4)
+ * viewer, no spot or attenuation, no colour material, no per-vertex material.  It shades four
+ * vertices at a time, one SSE2 lane a vertex, so every value here is four equal lanes. */
+struct lighting_fast_light {
+    _Alignas(16) GLfloat pos[3][4];   /* ld->position */
+    _Alignas(16) GLfloat half[3][4];  /* ld->half (directional lights) */
+    _Alignas(16) GLfloat amb[3][4], dif[3][4], spe[3][4];   /* light colour x material colour */
+    bool positional;
+};
+
 struct lighting_fast {
     bool on;
-    bool any_positional;
-    GLfloat base[4];              /* model ambient x material ambient + emission */
-    GLfloat alpha;                /* clamped material diffuse alpha */
-    GLfloat exponent;             /* shininess clamped to [-128, 128] */
-    GLfloat normal_rows[3][4];    /* the normal transform's columns: [k][j] = inverse[4j + k] */
-    GLfloat amb[MYGL_MAX_LIGHTS][4], dif[MYGL_MAX_LIGHTS][4], spe[MYGL_MAX_LIGHTS][4];   /* light x material */
-    struct {
-        GLfloat pos[3][4];        /* ld->position, lane = light */
-        GLfloat half[3][4];       /* ld->half (directional lights) */
-        GLfloat positional[4];    /* all-ones bits where the light is positional */
-    } group[LIGHT_GROUPS];
+    _Alignas(16) GLfloat base[3][4];  /* model ambient x material ambient + emission */
+    _Alignas(16) GLfloat alpha[4];    /* clamped material diffuse alpha */
+    _Alignas(16) GLfloat exponent[4]; /* shininess clamped to [-128, 128] */
+    _Alignas(16) GLfloat mv[16][4];   /* the modelview */
+    _Alignas(16) GLfloat inv[12][4];  /* its inverse's upper 3x4 (the normal transform) */
+    struct lighting_fast_light l[MYGL_MAX_LIGHTS];
 };
 
 struct lighting_derived {
@@ -132,7 +133,8 @@ void lighting_prepare(struct gl_context *ctx);
 bool lighting_shade_vertex(const struct gl_context *ctx, struct vertex *v, float *eye_z);
 /* After lighting_prepare: whether the draw takes the common-case path, and its per-draw values. */
 void lighting_fast_prepare(struct gl_context *ctx);
-/* lighting_shade_vertex's results, bit for bit, where derived.fast.on. */
-bool lighting_shade_vertex_fast(const struct gl_context *ctx, struct vertex *v, float *eye_z);
+/* lighting_shade_vertex's results for n (1-4) vertices, bit for bit, where derived.fast.on; eye_z[i]
+ * as lighting_shade_vertex's *eye_z for v[i] when the return value is true. */
+bool lighting_shade_vertices_fast(const struct gl_context *ctx, struct vertex *v, int n, float eye_z[4]);
 
 #endif

@@ -144,27 +144,34 @@ void vertex_stage_run(struct gl_context *ctx, struct vertex *verts, int count)
 {
     const float *m = ctx->transform.mvp.m;
     const struct viewport_xform *vp = &ctx->draw.vp;
-    for (int i = 0; i < count; i++) {
-        struct vertex *v = &verts[i];
-        vertex_clip(m, v);
-        if (ctx->ops.clip_user_mask)
-            v->clipmask |= user_clip_mask(ctx, v->clip);
-        /* Colours: lit (vertex/lighting_shade.c) or the vertex colour; then the fog coordinate. */
-        float eye_z = 0.0f;
+    const bool lit = ctx->lighting.enabled, lit_fast = lit && ctx->lighting.derived.fast.on;
+    /* Four vertices at a time: the common-case lighting shades them together. */
+    for (int base = 0; base < count; base += 4) {
+        const int n = count - base < 4 ? count - base : 4;
+        float eye_z[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
         bool have_eye_z = false;
-        if (ctx->lighting.enabled)
-            have_eye_z = ctx->lighting.derived.fast.on ? lighting_shade_vertex_fast(ctx, v, &eye_z)
-                                                       : lighting_shade_vertex(ctx, v, &eye_z);
-        else
-            for (int k = 0; k < 4; k++)
-                v->vary[VARY_COLOR0 + k] = clamp01(v->color[k]);
-        if (ctx->fog.enabled)
-            fog_vertex(ctx, v, have_eye_z, eye_z);
-        if (ctx->draw.feedback_tex0)   /* feedback: the untransformed coordinate (see above) */
-            for (int k = 0; k < 4; k++)
-                v->vary[VARY_TEX0 + k] = v->texcoord[0][k];
-        if (v->clipmask == 0)
-            draw_window_position(vp, v);
+        if (lit_fast)
+            have_eye_z = lighting_shade_vertices_fast(ctx, &verts[base], n, eye_z);
+        for (int i = 0; i < n; i++) {
+            struct vertex *v = &verts[base + i];
+            vertex_clip(m, v);
+            if (ctx->ops.clip_user_mask)
+                v->clipmask |= user_clip_mask(ctx, v->clip);
+            /* Colours: lit (vertex/lighting_shade.c; the common case above) or the vertex colour;
+             * then the fog coordinate. */
+            if (!lit)
+                for (int k = 0; k < 4; k++)
+                    v->vary[VARY_COLOR0 + k] = clamp01(v->color[k]);
+            else if (!lit_fast)
+                have_eye_z = lighting_shade_vertex(ctx, v, &eye_z[i]);
+            if (ctx->fog.enabled)
+                fog_vertex(ctx, v, have_eye_z, eye_z[i]);
+            if (ctx->draw.feedback_tex0)   /* feedback: the untransformed coordinate (see above) */
+                for (int k = 0; k < 4; k++)
+                    v->vary[VARY_TEX0 + k] = v->texcoord[0][k];
+            if (v->clipmask == 0)
+                draw_window_position(vp, v);
+        }
     }
     /* Texture coordinates: texgen and the texture matrix (texture/texgen.c). */
     if (ctx->draw.tex_units)
