@@ -8,6 +8,8 @@
  *   spot = (cosCutoff < dot(-VP, dir)) * pow(|dot|, exponent);
  *   shininess 0: degenerate LIT without attenuation, LIT of (ndl, ndl, ndl, ndl) with it (§6);
  *   outputs clamped per vertex with NaN -> 1.
+ * The common case (one side, infinite viewer, no spot/attenuation/colour material) runs in
+ * lighting_shade_fast.c, four vertices at a time with the same bits; this function is its reference.
  */
 #include "context/context.h"
 #include "util/gallivm_math.h"
