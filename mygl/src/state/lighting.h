@@ -8,6 +8,7 @@
  *   normal_api.c      glNormal* (vertex/)
  *   lighting_setup.c  per-draw derivation: object or eye space, light positions, half vectors
  *   lighting_shade.c  per-vertex lighting in llvmpipe's arithmetic
+ *   lighting_shade_fast.c  the same for the common case, with per-draw products (vertex/)
  */
 #ifndef MYGL_LIGHTING_H
 #define MYGL_LIGHTING_H
@@ -58,6 +59,26 @@ struct light_derived {
     GLfloat spot_dir[3];          /* normalised twice */
 };
 
+/* Per-draw values of the common-case lighting (vertex/lighting_shade_fast.c): one side, infinite
+ * viewer, no spot or attenuation, no colour material, no per-vertex material.  It shades four
+ * vertices at a time, one SSE2 lane a vertex, so every value here is four equal lanes. */
+struct lighting_fast_light {
+    _Alignas(16) GLfloat pos[3][4];   /* ld->position */
+    _Alignas(16) GLfloat half[3][4];  /* ld->half (directional lights) */
+    _Alignas(16) GLfloat amb[3][4], dif[3][4], spe[3][4];   /* light colour x material colour */
+    bool positional;
+};
+
+struct lighting_fast {
+    bool on;
+    _Alignas(16) GLfloat base[3][4];  /* model ambient x material ambient + emission */
+    _Alignas(16) GLfloat alpha[4];    /* clamped material diffuse alpha */
+    _Alignas(16) GLfloat exponent[4]; /* shininess clamped to [-128, 128] */
+    _Alignas(16) GLfloat mv[16][4];   /* the modelview */
+    _Alignas(16) GLfloat inv[12][4];  /* its inverse's upper 3x4 (the normal transform) */
+    struct lighting_fast_light l[MYGL_MAX_LIGHTS];
+};
+
 struct lighting_derived {
     bool eye_space;               /* ctx->_NeedEyeCoords */
     bool shininess_zero;          /* material_shininess_is_zero of the program key */
@@ -68,6 +89,7 @@ struct lighting_derived {
     unsigned cm_mask;             /* MAT_BITs taken from the vertex colour */
     int count;
     struct light_derived l[MYGL_MAX_LIGHTS];
+    struct lighting_fast fast;
 };
 
 struct lighting_state {
@@ -109,5 +131,10 @@ void lighting_prepare(struct gl_context *ctx);
 /* Per vertex: write the colour varyings; *eye_z gets the eye-space z when the lighting program
  * computed the eye position (the fog coordinate then reuses it), and the return value says so. */
 bool lighting_shade_vertex(const struct gl_context *ctx, struct vertex *v, float *eye_z);
+/* After lighting_prepare: whether the draw takes the common-case path, and its per-draw values. */
+void lighting_fast_prepare(struct gl_context *ctx);
+/* lighting_shade_vertex's results for n (1-4) vertices, bit for bit, where derived.fast.on; eye_z[i]
+ * as lighting_shade_vertex's *eye_z for v[i] when the return value is true. */
+bool lighting_shade_vertices_fast(const struct gl_context *ctx, struct vertex *v, int n, float eye_z[4]);
 
 #endif
