@@ -21,9 +21,11 @@ import statistics
 import subprocess
 import sys
 
-# frames (N1, N2) per workload: enough for N2 - N1 frames to take a few hundred milliseconds
-FRAMES = {"cube": (20, 220), "triangles": (2, 12), "fill": (1, 3), "sphere": (3, 23), "gears": (3, 23),
-          "textured": (3, 23), "matrix": (1, 4)}
+# frames (N1, N2) per workload: enough for N2 - N1 of mygl's frames to take about 0.3 s, against a start-up
+# whose CPU time varies by milliseconds (llvmpipe compiles its shaders in the first frames); 20 frames of
+# gears, once 30 ms, were 6 ms, and the ratio swung from 0.43 to 0.85 between runs on a busy machine
+FRAMES = {"cube": (20, 6020), "triangles": (2, 202), "fill": (1, 5), "sphere": (3, 253), "gears": (3, 1003),
+          "textured": (3, 43), "matrix": (1, 31)}
 
 CONFIGS = (("mygl", "mygl", {"MYGL_NUM_THREADS": "1"}),
            ("osmesa", "osmesa", {"LP_NUM_THREADS": "0", "GALLIUM_OVERRIDE_CPU_CAPS": "sse4.1"}))
