@@ -198,6 +198,11 @@ static long compare_direct(const struct kernels *k)
             d.z.dady = ((float)(rnd() % 2001) - 1000.0f) * 1e-6f;
         }
         d.w = rnd_plane();
+        if (rnd() % 4 == 0) {   /* a w plane through 0 inside the runs (1/w infinite there), or zero */
+            d.w.dadx = (rnd() & 1) ? 0.0f : 0.25f;
+            d.w.dady = (rnd() & 1) ? -0.0f : 0.5f;
+            d.w.a0 = -(d.w.dadx * (float)(rnd() % 16) + d.w.dady * (float)(rnd() % H));
+        }
         const unsigned kind = rnd() % 3;   /* all interpolated, all constant, or a mix */
         for (int ch = 0; ch < 4; ch++) {
             d.constant[ch] = kind == 1 || (kind == 2 && (rnd() & 1));
@@ -207,6 +212,27 @@ static long compare_direct(const struct kernels *k)
                 d.c[ch].a0 = (float)(rnd() % 1000) / 1000.0f;
                 d.c[ch].dadx = ((float)(rnd() % 2001) - 1000.0f) * 1e-5f;
                 d.c[ch].dady = ((float)(rnd() % 2001) - 1000.0f) * 1e-5f;
+            }
+            /* the planes the 16-lane kernel takes short cuts for (span_direct_channel_modes): w's own
+             * plane (every vertex 1.0), a zero plane of either signs (every vertex 0), and near misses */
+            switch (rnd() % 6) {
+            case 0: d.c[ch] = d.w; break;
+            case 1: {
+                const struct span_plane z = { (rnd() & 1) ? 0.0f : -0.0f, (rnd() & 1) ? 0.0f : -0.0f,
+                                              (rnd() & 1) ? 0.0f : -0.0f };
+                d.c[ch] = z;
+                break;
+            }
+            case 2: {   /* w's plane but for the last bit of dady */
+                uint32_t b;
+                d.c[ch] = d.w;
+                memcpy(&b, &d.c[ch].dady, 4);
+                b ^= 1u;
+                memcpy(&d.c[ch].dady, &b, 4);
+                break;
+            }
+            case 3: d.c[ch].a0 = 0.0f; d.c[ch].dadx = 0.0f; d.c[ch].dady = (rnd() & 1) ? 1e-30f : NAN; break;
+            default: break;
             }
         }
         d.offset = rnd() & 1;
@@ -231,6 +257,42 @@ static long compare_direct(const struct kernels *k)
     return checks;
 }
 
+/* The facts span_direct_channel_modes rests on, with the scalar reference's unorm8 (span_to_rgba8): for
+ * every float pw (here every 4093rd bit pattern and the special values; all 2^32 were checked once),
+ * unorm8(pw * (1/pw)) is 255, and unorm8(+-0 * (1/pw)) is 255 where 1/pw is an infinity or NaN, else 0. */
+static long check_channel_facts(void)
+{
+    enum { B = 256 };
+    static float one[B], zp[B], zn[B];
+    static uint8_t px[4 * B];
+    long checks = 0;
+    uint64_t bits = 0;
+    while (bits <= 0xffffffffu) {
+        float pw[B];
+        for (int i = 0; i < B; i++, bits += 4093) {
+            const uint32_t b = (uint32_t)bits;
+            memcpy(&pw[i], &b, 4);
+        }
+        pw[0] = 0.0f, pw[1] = -0.0f, pw[2] = INFINITY, pw[3] = -INFINITY, pw[4] = NAN, pw[5] = 1e-45f;
+        for (int i = 0; i < B; i++) {
+            volatile float x = pw[i];
+            const float rw = 1.0f / x;
+            one[i] = x * rw;
+            zp[i] = 0.0f * rw;
+            zn[i] = -0.0f * rw;
+        }
+        span_to_rgba8_scalar(one, zp, zn, one, B, px);
+        for (int i = 0; i < B; i++) {
+            const float rw = 1.0f / pw[i];
+            const uint8_t zero_byte = (isinf(rw) || isnan(rw)) ? 255 : 0;
+            check(px[4 * i] == 255 && px[4 * i + 1] == zero_byte && px[4 * i + 2] == zero_byte, "scalar",
+                  "channel facts", i, (int)(bits >> 12));
+            checks++;
+        }
+    }
+    return checks;
+}
+
 int main(void)
 {
     static const struct kernels sse2 = { "sse2", span_eval_z_sse2, span_eval_rw_sse2, span_eval_attr_sse2,
@@ -239,7 +301,7 @@ int main(void)
     static const struct kernels avx2 = { "avx2", span_eval_z_avx2, span_eval_rw_avx2, span_eval_attr_avx2,
                                          span_fill_avx2, span_depth_test_avx2, span_to_rgba8_avx2,
                                          span_store_rgba8_avx2, span_direct_rgba8_avx2 };
-    long checks = compare(&sse2) + compare_direct(&sse2);
+    long checks = check_channel_facts() + compare(&sse2) + compare_direct(&sse2);
     /* The AVX2 kernels can only run where the CPU has AVX2; say so when it does not. */
     if (span_cpu_has_avx2())
         checks += compare(&avx2) + compare_direct(&avx2);
