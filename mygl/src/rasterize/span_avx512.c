@@ -110,10 +110,8 @@ AVX512_FN static inline __attribute__((always_inline)) void direct_runs16(const 
         const __m512 zdy = _mm512_set1_ps(d->z.dady * fy), wdy = _mm512_set1_ps(d->w.dady * fy);
         const __m512 cdy[4] = { _mm512_set1_ps(d->c[0].dady * fy), _mm512_set1_ps(d->c[1].dady * fy),
                                 _mm512_set1_ps(d->c[2].dady * fy), _mm512_set1_ps(d->c[3].dady * fy) };
-        uint32_t *zp = depth + base;
-        uint8_t *cp = color + 4 * base;
         __m512 fx = _mm512_cvtepi32_ps(_mm512_add_epi32(_mm512_set1_epi32(x0), lane_index));
-        for (int i = 0; i < n; i += 16, fx = _mm512_add_ps(fx, step), zp += 16, cp += 64) {
+        for (int i = 0; i < n; i += 16, fx = _mm512_add_ps(fx, step)) {
             const __mmask16 lanes = n - i >= 16 ? (__mmask16)0xffff : (__mmask16)((1u << (n - i)) - 1u);
             __mmask16 pass = lanes;
             if (func != 0) {
@@ -123,6 +121,7 @@ AVX512_FN static inline __attribute__((always_inline)) void direct_runs16(const 
                 zf = _mm512_min_ps(_mm512_max_ps(zf, zero), one);
                 const __m512i v = z16 ? _mm512_and_si512(_mm512_castps_si512(_mm512_add_ps(_mm512_mul_ps(zf, k16), k128)), lo16)
                                       : _mm512_cvtps_epi32(_mm512_mul_ps(zf, k24));
+                uint32_t *zp = depth + base + i;   /* depth is NULL without a depth test */
                 const __m512i s = _mm512_maskz_loadu_epi32(lanes, zp);
                 pass = depth_pass16(func, v, s) & lanes;
                 if (!pass)
@@ -140,7 +139,7 @@ AVX512_FN static inline __attribute__((always_inline)) void direct_runs16(const 
                             channel16(mode2, cdy[2], cdx[2], ca0[2], fx, rw, rw_nan, fixed[2]),
                             channel16(mode3, cdy[3], cdx[3], ca0[3], fx, rw, rw_nan, fixed[3]), order);
             }
-            _mm512_mask_storeu_epi32(cp, pass, px);
+            _mm512_mask_storeu_epi32(color + 4 * (base + (size_t)i), pass, px);
         }
     }
 }

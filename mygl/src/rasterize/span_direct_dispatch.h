@@ -4,11 +4,13 @@
  * branch inside the loop.
  *   SPAN_COLOR_SMOOTH: every channel interpolated;
  *   SPAN_COLOR_FLAT:   every channel constant, so the packed pixel is computed once (1/w is not needed);
- *   SPAN_COLOR_MIXED:  interpolated, then the constant channels selected.
- * SPAN_DIRECT_DISPATCH(d, RUN) expands to a switch calling RUN(func, kind) with constants, and returns.
+ *   SPAN_COLOR_MIXED:  some channels constant.
+ * SPAN_DIRECT_DISPATCH(d, RUN) expands to a switch calling RUN(func, kind) with constants, and returns
+ * (span_avx2.c; span_avx512.c has a switch of its own).
  *
  * span_direct_channel_modes() sorts a draw's colour channels by how their bytes can be had with fewer
- * operations and the same bits (span_avx512.c uses it).
+ * operations and the same bits (span_avx512.c; in span_avx2.c, the kernel for boxes narrower than 16
+ * pixels, the per-call choice cost the 10 000 small triangles more than it saved: measured +5 %).
  */
 #ifndef MYGL_SPAN_DIRECT_DISPATCH_H
 #define MYGL_SPAN_DIRECT_DISPATCH_H

@@ -37,7 +37,8 @@
 #define span_store_rgba8_avx2 span_store_rgba8_sse2
 
 /* The kernels in use: SPAN_SCALAR, SPAN_SSE2, SPAN_AVX2 or SPAN_AVX512 (set once, by span_kernels_init()).
- * SPAN_AVX512 only adds a 16-lane direct kernel (span_avx512.c); every other kernel is then the AVX2 one. */
+ * SPAN_AVX512 (AVX-512F, BW and DQ) only adds a 16-lane direct kernel (span_avx512.c); every other kernel is
+ * then the AVX2 one. */
 enum { SPAN_SCALAR, SPAN_SSE2, SPAN_AVX2, SPAN_AVX512 };
 extern int span_simd_level;
 void span_kernels_init(void);
