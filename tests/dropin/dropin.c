@@ -105,9 +105,12 @@ int main(void)
     glGetIntegerv(GL_STENCIL_BITS, &bits[5]);
     print_ints("bits", bits, 6);
 
-    printf("# glClearColor(0.25, 0.5, 0.75, 1); glClear(colour | depth); glFinish; the user buffer\n");
+    printf("# glClearColor(0.25, 0.5, 0.75, 1); glClear(colour | depth); the user buffer before any flush\n");
     glClearColor(0.25f, 0.5f, 0.75f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    printf("unflushed-checksum:raw %08lx\n", (unsigned long)checksum(buffer, WIDTH * HEIGHT * 4));
+    checks++;
+    printf("# glFinish; the user buffer\n");
     glFinish();
     print_pixel("buffer", buffer, 0, 0);
     print_pixel("buffer", buffer, WIDTH - 1, 0);
