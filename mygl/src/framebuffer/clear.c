@@ -88,14 +88,12 @@ GLAPI void GLAPIENTRY glClear(GLbitfield mask)
         unsigned char px[4];
         for (int k = 0; k < 4; k++)
             px[k] = float_to_unorm8(clampf01(ctx->clear.color[k]));
-        if (defer_color) {
+        if (cm[0] && cm[1] && cm[2] && cm[3]) {
             uint32_t v;
             memcpy(&v, px, 4);
-            framebuffer_defer_clear(fb, FB_PENDING_COLOR, v, 0);
-        } else if (cm[0] && cm[1] && cm[2] && cm[3]) {
-            uint32_t v;
-            memcpy(&v, px, 4);
-            if (r[0] == 0 && (size_t)r[2] == w)     /* whole rows: one run */
+            if (defer_color)
+                framebuffer_defer_clear(fb, FB_PENDING_COLOR, v, 0);
+            else if (r[0] == 0 && (size_t)r[2] == w)     /* whole rows: one run */
                 fill32((uint32_t *)(void *)(fb->color + (size_t)r[1] * w * 4), v, (size_t)(r[3] - r[1]) * w);
             else
                 for (int y = r[1]; y < r[3]; y++)

@@ -156,7 +156,7 @@ void present_flush(struct gl_context *ctx)
         return;
     ctx->fb_needs_flush = false;
     const struct osmesa_binding *b = &ctx->osmesa;
-    struct framebuffer *fb = &ctx->fb;
+    const struct framebuffer *fb = &ctx->fb;
     if (b->buffer && fb->color) {
         const int width = b->width < fb->width ? b->width : fb->width;
         const int height = b->height < fb->height ? b->height : fb->height;

@@ -21,6 +21,13 @@
 struct gl_context;
 struct vertex;
 
+/* A lit colour channel's per-vertex clamp to [0, 1]: minps then maxps, so NaN gives 1 (lighting_shade.c). */
+static inline float lighting_clamp01(float c)
+{
+    const float t = c < 1.0f ? c : 1.0f;
+    return t > 0.0f ? t : 0.0f;
+}
+
 struct light {
     bool enabled;
     GLfloat ambient[4], diffuse[4], specular[4];

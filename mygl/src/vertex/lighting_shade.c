@@ -29,12 +29,6 @@ static inline float rsq(float x)
 static inline float max_ps(float a, float b) { return a > b ? a : b; }   /* maxps(a, b) */
 static inline float min_ps(float a, float b) { return a < b ? a : b; }   /* minps(a, b) */
 
-static inline float clamp01(float c)
-{
-    const float t = c < 1.0f ? c : 1.0f;
-    return t > 0.0f ? t : 0.0f;
-}
-
 /* LIT (prog_to_nir.c:ptn_lit): (1, max(x, 0), x <= 0 ? 0 : pow(max(y, 0), clamp(w, -128, 128))). */
 static void lit_op(float x, float y, float w, float out[3])
 {
@@ -225,12 +219,12 @@ bool lighting_shade_vertex(const struct gl_context *ctx, struct vertex *v, float
     for (int f = 0; f < sides; f++) {
         float *o = &v->vary[slot0[f]];
         for (int k = 0; k < 3; k++)
-            o[k] = clamp01(col0[f][k]);
-        o[3] = clamp01(alpha[f]);
+            o[k] = lighting_clamp01(col0[f][k]);
+        o[3] = lighting_clamp01(alpha[f]);
         if (d->separate) {
             float *o1 = &v->vary[slot1[f]];
             for (int k = 0; k < 3; k++)
-                o1[k] = clamp01(col1[f][k]);
+                o1[k] = lighting_clamp01(col1[f][k]);
             o1[3] = 1.0f;
         }
     }

@@ -17,12 +17,6 @@
 
 #include <math.h>
 
-static inline float clamp01(float c)
-{
-    const float t = c < 1.0f ? c : 1.0f;
-    return t > 0.0f ? t : 0.0f;
-}
-
 static void splat(GLfloat out[4], float x)
 {
     out[0] = out[1] = out[2] = out[3] = x;
@@ -47,7 +41,7 @@ void lighting_fast_prepare(struct gl_context *ctx)
     const float *spe = mat->attr[MAT_SPECULAR], *emi = mat->attr[MAT_EMISSION];
     for (int k = 0; k < 3; k++)
         splat(fs->base[k], ls->model_ambient[k] * amb[k] + emi[k]);
-    splat(fs->alpha, clamp01(dif[3]));
+    splat(fs->alpha, lighting_clamp01(dif[3]));
     const float shin = mat->attr[MAT_SHININESS][0];
     const float e = shin < 128.0f ? shin : 128.0f;          /* LIT's clamp of w (lit_op) */
     splat(fs->exponent, e > -128.0f ? e : -128.0f);
