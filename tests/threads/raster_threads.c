@@ -3,7 +3,7 @@
  * For each thread count the program creates a context (MYGL_NUM_THREADS is read at context creation),
  * draws large primitives through every per-fragment stage that a band split could disturb (depth and
  * stencil read-modify-write, blending, a mipmapped texture whose LOD reads the 2x2 quad across rows,
- * polygon stipple, smooth shading), reads the colour, depth and stencil buffers and an occlusion-query
+ * polygon stipple, smooth shading) and many small triangles (binned and drawn together), reads the colour, depth and stencil buffers and an occlusion-query
  * count, and compares them byte for byte with the one-thread run.  It also checks that the worker
  * threads really run (N - 1 more threads after the first large triangle) and that destroying
  * the context stops them.  Run under ThreadSanitizer too (scripts/run-tests.sh).
@@ -28,6 +28,7 @@ struct frame {
     GLuint depth[W * H];
     GLubyte stencil[W * H];
     GLuint samples;
+    unsigned char presented[W * H * 4];   /* the user's buffer after a frame of small triangles only */
 };
 
 static int thread_count(void)
@@ -60,6 +61,29 @@ static void make_texture(void)
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
 }
 
+static void small_triangles(void)
+{
+    /* 2400 small overlapping smooth triangles on the direct path (three layers of 800), no depth test:
+     * the last one drawn over a pixel wins.  With several threads they are binned (more than
+     * TRI_BIN_PARALLEL_MIN) and drawn together, each worker taking its bands of rows across all of them
+     * (triangle.c); a worker drawing rows that are not its own, or out of order, changes pixels. */
+    unsigned seed = 12345u;
+    glBegin(GL_TRIANGLES);
+    for (int i = 0; i < 2400; i++) {
+        const int c = i % 800;
+        for (int k = 0; k < 3; k++) {
+            seed = seed * 1103515245u + 12345u;
+            const float jx = (float)((seed >> 8) % 1000u) / 1000.0f;
+            seed = seed * 1103515245u + 12345u;
+            const float jy = (float)((seed >> 8) % 1000u) / 1000.0f;
+            const float cx = -2.2f + 4.4f * (float)(c % 40) / 40.0f, cy = -1.5f + 3.0f * (float)(c / 40) / 20.0f;
+            glColor3f(jx, jy, (float)k * 0.4f);
+            glVertex3f(cx + 0.5f * jx - 0.1f, cy + 0.5f * jy - 0.1f, -4.0f - jx - (float)(i % 7) * 0.1f);
+        }
+    }
+    glEnd();
+}
+
 static GLuint draw(void)
 {
     glClearColor(0.1f, 0.2f, 0.3f, 1.0f);
@@ -70,6 +94,8 @@ static GLuint draw(void)
     glFrustum(-1.0, 1.0, -0.7, 0.7, 1.0, 30.0);
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
+    small_triangles();
+
     glEnable(GL_DEPTH_TEST);
     glEnable(GL_STENCIL_TEST);
     glStencilFunc(GL_ALWAYS, 0, 0xff);
@@ -145,6 +171,14 @@ static int render(int threads, struct frame *f)
     glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, f->color);
     glReadPixels(0, 0, W, H, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, f->depth);
     glReadPixels(0, 0, W, H, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, f->stencil);
+    /* A second frame of small triangles only, ended by glFinish: with several threads the workers that
+     * drew each band of rows also copy it to the user's buffer (present.c). */
+    glDisable(GL_STENCIL_TEST);   /* the direct path: what is binned */
+    glDisable(GL_DEPTH_TEST);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    small_triangles();
+    glFinish();
+    memcpy(f->presented, buffer, sizeof(f->presented));
     const GLenum err = glGetError();
     OSMesaMakeCurrent(NULL, NULL, GL_UNSIGNED_BYTE, 0, 0);
     OSMesaDestroyContext(ctx);
@@ -182,7 +216,8 @@ int main(void)
         const char *what = memcmp(one.color, many.color, sizeof(one.color)) ? "colour"
                          : memcmp(one.depth, many.depth, sizeof(one.depth)) ? "depth"
                          : memcmp(one.stencil, many.stencil, sizeof(one.stencil)) ? "stencil"
-                         : one.samples != many.samples ? "occlusion count" : NULL;
+                         : one.samples != many.samples ? "occlusion count"
+                         : memcmp(one.presented, many.presented, sizeof(one.presented)) ? "presented frame" : NULL;
         if (what) {
             fprintf(stderr, "raster_threads: %d threads: the %s differs from one thread's\n", counts[i], what);
             failed = 1;

@@ -2,6 +2,7 @@
 #include "context/context.h"
 #include "rasterize/span_kernels.h"
 #include "rasterize/raster_threads.h"
+#include "rasterize/triangle.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -106,6 +107,7 @@ void context_destroy(struct gl_context *ctx)
     framebuffer_free(&ctx->fb);
     free(ctx->osmesa.depth_copy);
     raster_pool_destroy(ctx->raster_pool);
+    raster_triangle_bin_free(ctx);
     free(ctx->span);
     free(ctx);
 }

@@ -60,6 +60,7 @@ GLAPI void GLAPIENTRY glClear(GLbitfield mask)
     struct framebuffer *fb = &ctx->fb;
     if (!fb->color || ctx->feedback.render_mode != GL_RENDER)
         return;   /* glClear does nothing in feedback and selection modes (as Mesa's _mesa_Clear) */
+    framebuffer_sync_draws(fb);   /* the queued triangles see the buffers as they were */
     const struct fragops_state *o = &ctx->ops;
     int r[4];
     fragment_scissor_rect(ctx, r);

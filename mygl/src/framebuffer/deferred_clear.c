@@ -39,6 +39,7 @@ void framebuffer_resolve_all(struct framebuffer *fb)
 
 void framebuffer_resolve_gl_rect(struct framebuffer *fb, int x, int y, int width, int height)
 {
+    framebuffer_sync_draws(fb);
     if (!fb->pending_any || width <= 0 || height <= 0)
         return;
     /* in 64 bits: x + width may pass INT_MAX */

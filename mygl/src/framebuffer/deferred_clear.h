@@ -37,12 +37,14 @@ static inline void framebuffer_resolve_row(struct framebuffer *fb, int y)
 }
 
 /* The rows of a rectangle in GL window coordinates (bottom row first), clipped to the buffer: what a
- * read of that rectangle needs. */
+ * read of that rectangle needs (after the queued triangles are drawn). */
 void framebuffer_resolve_gl_rect(struct framebuffer *fb, int x, int y, int width, int height);
 
-/* Before any other access to the colour, depth or stencil memory. */
+/* Before any other access to the colour, depth or stencil memory: the queued triangles drawn
+ * (framebuffer_sync_draws), then everything owed stored. */
 static inline void framebuffer_resolve(struct framebuffer *fb)
 {
+    framebuffer_sync_draws(fb);
     if (fb->pending_any)
         framebuffer_resolve_all(fb);
 }

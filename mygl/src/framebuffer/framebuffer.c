@@ -5,6 +5,7 @@
 
 void framebuffer_free(struct framebuffer *fb)
 {
+    framebuffer_sync_draws(fb);
     free(fb->color);
     free(fb->wide);
     fb->wide = NULL;

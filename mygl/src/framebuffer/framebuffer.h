@@ -19,6 +19,7 @@
 #define MYGL_FRAMEBUFFER_H
 
 #include <stdbool.h>
+#include <stddef.h>
 #include <stdint.h>
 
 enum fb_color_type {
@@ -26,6 +27,12 @@ enum fb_color_type {
     FB_COLOR_UNORM16,      /* GL_UNSIGNED_SHORT */
     FB_COLOR_FLOAT32,      /* GL_FLOAT */
     FB_COLOR_B5G6R5,       /* OSMESA_RGB_565 with GL_UNSIGNED_SHORT_5_6_5 */
+};
+
+/* Work over rows done by each thread for the bands it owns: rows(arg, thread, threads). */
+struct fb_band_job {
+    void (*rows)(void *arg, int thread, int threads);
+    void *arg;
 };
 
 struct framebuffer {
@@ -45,9 +52,40 @@ struct framebuffer {
     bool pending_any;
     uint32_t pending_color;   /* the RGBA8 pixel the colour clear stores */
     uint32_t pending_depth;   /* the depth value the depth clear stores */
+    /* binned draws (rasterize/triangle.c): triangles kept to be drawn together, their rows split over the
+     * rasterizer threads; while draws_pending, flush_draws(draws_owner, then) draws them */
+    bool draws_pending;
+    bool (*flush_draws)(void *owner, const struct fb_band_job *then);
+    void *draws_owner;
 };
 
 enum { FB_PENDING_COLOR = 1, FB_PENDING_DEPTH = 2 };
+
+/* Threads that share a frame's rows own them in bands: band k, framebuffer rows k * FB_BAND_ROWS to
+ * k * FB_BAND_ROWS + FB_BAND_ROWS - 1 (y down), belongs to thread k % threads. */
+enum { FB_BAND_ROWS = 32 };
+
+static inline bool framebuffer_band_owned(int y, int thread, int threads)
+{
+    return (y / FB_BAND_ROWS) % threads == thread;
+}
+
+/* Draw the binned triangles: before anything else reads or writes the buffers (framebuffer_resolve,
+ * deferred_clear.h, does it).  On the rasterizer pool's workers it does nothing: the calling thread
+ * drew them before the pool started. */
+static inline void framebuffer_sync_draws(struct framebuffer *fb)
+{
+    if (fb->draws_pending)
+        fb->flush_draws(fb->draws_owner, NULL);
+}
+
+/* The same, and when the rasterizer threads draw them, each thread then runs then->rows for the rows
+ * it owns (present.c: the rows it has just drawn are in its cache).  Returns whether it did; if not,
+ * the caller does all the rows itself. */
+static inline bool framebuffer_sync_draws_then(struct framebuffer *fb, const struct fb_band_job *then)
+{
+    return fb->draws_pending && fb->flush_draws(fb->draws_owner, then);
+}
 
 /* (Re)allocate for a size; contents start zeroed.  Returns false when out of memory. */
 bool framebuffer_resize(struct framebuffer *fb, int width, int height, int depth_bits, int stencil_bits,

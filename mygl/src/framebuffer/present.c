@@ -149,42 +149,74 @@ static void write_clear_row(uint8_t *dst, int width, GLenum format, bool streami
                   format, streaming);
 }
 
+/* What present_rows needs: the user's buffer and how the rows go there. */
+struct present_job {
+    const struct framebuffer *fb;
+    const struct osmesa_binding *b;
+    int width, height;             /* the part of the user's buffer written */
+    size_t stride;
+    bool streaming;
+    bool pending;                  /* rows may still owe the colour clear */
+    uint32_t clear_row[PRESENT_CLEAR_ROW];
+};
+
+/* The rows of the bands of `thread` of `threads` (framebuffer_band_owned): all of them for one thread. */
+static void present_rows(void *arg, int thread, int threads)
+{
+    const struct present_job *j = arg;
+    const struct framebuffer *fb = j->fb;
+    const struct osmesa_binding *b = j->b;
+    for (int gl_row = 0; gl_row < j->height; gl_row++) {
+        const int y = fb->height - 1 - gl_row;
+        if (threads > 1 && !framebuffer_band_owned(y, thread, threads))
+            continue;
+        const uint8_t *src = fb->color + (size_t)y * fb->width * 4;
+        const int dst_row = b->y_up ? gl_row : j->height - 1 - gl_row;
+        uint8_t *dst = (uint8_t *)b->buffer + (size_t)dst_row * j->stride;
+        if (fb->color_type != FB_COLOR_UNORM8)
+            write_wide_row(dst, fb, y, j->width, b->format);
+        else if (j->pending && (fb->row_owes[y] & FB_PENDING_COLOR))
+            write_clear_row(dst, j->width, b->format, j->streaming, (const uint8_t *)j->clear_row);
+        else
+            write_row(dst, src, j->width, b->format, j->streaming);
+    }
+#if defined(__SSE2__)
+    if (j->streaming)
+        _mm_sfence();   /* the streaming stores are visible before glFinish returns */
+#endif
+}
+
 void present_flush(struct gl_context *ctx)
 {
     immediate_flush(ctx);
-    if (!ctx->fb_needs_flush)
-        return;
-    ctx->fb_needs_flush = false;
     const struct osmesa_binding *b = &ctx->osmesa;
-    const struct framebuffer *fb = &ctx->fb;
-    if (b->buffer && fb->color) {
-        const int width = b->width < fb->width ? b->width : fb->width;
-        const int height = b->height < fb->height ? b->height : fb->height;
-        const size_t stride = (size_t)(b->row_length ? b->row_length : b->width) * bytes_per_pixel(b->format, b->type);
-        /* Streaming stores once the frame is larger than the caches would hold with the buffers
-         * rendered into (measured: 640x480 gears and 1024x1024 fill gain, a 256x256 cube does not). */
-        const bool streaming = (size_t)width * (size_t)height * 4u >= PRESENT_STREAMING_BYTES;
-        const bool pending = fb->pending_any && fb->color_type == FB_COLOR_UNORM8;
-        uint32_t clear_row[PRESENT_CLEAR_ROW];
-        if (pending)
-            for (int i = 0; i < PRESENT_CLEAR_ROW; i++)
-                clear_row[i] = fb->pending_color;
-        for (int gl_row = 0; gl_row < height; gl_row++) {
-            const uint8_t *src = fb->color + (size_t)(fb->height - 1 - gl_row) * fb->width * 4;
-            const int dst_row = b->y_up ? gl_row : height - 1 - gl_row;
-            uint8_t *dst = (uint8_t *)b->buffer + (size_t)dst_row * stride;
-            if (fb->color_type != FB_COLOR_UNORM8)
-                write_wide_row(dst, fb, fb->height - 1 - gl_row, width, b->format);
-            else if (pending && (fb->row_owes[fb->height - 1 - gl_row] & FB_PENDING_COLOR))
-                write_clear_row(dst, width, b->format, streaming, (const uint8_t *)clear_row);
-            else
-                write_row(dst, src, width, b->format, streaming);
-        }
-#if defined(__SSE2__)
-        if (streaming)
-            _mm_sfence();   /* the streaming stores are visible before glFinish returns */
-#endif
+    struct framebuffer *fb = &ctx->fb;
+    if (!ctx->fb_needs_flush || !b->buffer || !fb->color) {
+        framebuffer_sync_draws(fb);
+        if (ctx->fb_needs_flush && b->depth_copy)
+            present_depth_copy(ctx);
+        ctx->fb_needs_flush = false;
+        return;
     }
+    ctx->fb_needs_flush = false;
+    struct present_job job;
+    job.fb = fb;
+    job.b = b;
+    job.width = b->width < fb->width ? b->width : fb->width;
+    job.height = b->height < fb->height ? b->height : fb->height;
+    job.stride = (size_t)(b->row_length ? b->row_length : b->width) * bytes_per_pixel(b->format, b->type);
+    /* Streaming stores once the frame is larger than the caches would hold with the buffers
+     * rendered into (measured: 640x480 gears and 1024x1024 fill gain, a 256x256 cube does not). */
+    job.streaming = (size_t)job.width * (size_t)job.height * 4u >= PRESENT_STREAMING_BYTES;
+    /* Drawing the binned triangles stores no owed row it does not draw into, and clears none. */
+    job.pending = fb->pending_any && fb->color_type == FB_COLOR_UNORM8;
+    if (job.pending)
+        for (int i = 0; i < PRESENT_CLEAR_ROW; i++)
+            job.clear_row[i] = fb->pending_color;
+    /* With binned triangles to draw, the threads that draw them present their own rows. */
+    const struct fb_band_job then = { present_rows, &job };
+    if (!framebuffer_sync_draws_then(fb, &then))
+        present_rows(&job, 0, 1);
     if (b->depth_copy)
         present_depth_copy(ctx);
 }

@@ -181,3 +181,8 @@ void raster_pool_run(struct raster_pool *pool, raster_job_fn fn, void *arg, stru
         pthread_cond_wait(&pool->done, &pool->lock);
     pthread_mutex_unlock(&pool->lock);
 }
+
+int raster_pool_size(const struct raster_pool *pool)
+{
+    return pool->size;
+}

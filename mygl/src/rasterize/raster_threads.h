@@ -28,4 +28,7 @@ void raster_pool_destroy(struct raster_pool *pool);
 /* Run fn on every worker, the calling thread as worker 0 with `caller_span`; returns when all are done. */
 void raster_pool_run(struct raster_pool *pool, raster_job_fn fn, void *arg, struct span *caller_span);
 
+/* Workers, the caller included (fewer than asked for when threads could not be started). */
+int raster_pool_size(const struct raster_pool *pool);
+
 #endif

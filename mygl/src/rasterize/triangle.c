@@ -21,8 +21,10 @@
 #include "rasterize/polygon_offset.h"
 #include "rasterize/span_kernels.h"
 #include "rasterize/raster_threads.h"
+#include "config.h"
 
 #include <math.h>
+#include <stdlib.h>
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -307,36 +309,59 @@ static inline void tri_varying_plane(struct plane *p, const struct plane_basis *
                 v[2]->vary[src] * v[2]->win[3]);
 }
 
-/* The direct kernel's planes: z, 1/w (already in ts) and the four primary colour channels, the same
- * values the general setup gives those slots. */
-static void tri_direct_setup(const struct gl_context *ctx, struct tri_shader *ts, const struct vertex *const *v,
-                             const struct plane_basis *basis, const struct vertex *provoking, int color_offset,
-                             bool flat)
+/* The state-free part of a triangle's setup: snapped positions, edges, bounding box and the plane
+ * basis, in the vertex order setup uses after making the area positive. */
+struct tri_geometry {
+    const struct vertex *v[3];     /* NULL for a binned triangle (tri_bin_draw) */
+    const float *win[3];           /* the vertices' window positions (x, y, z, 1/w) */
+    const float *col[3];           /* the direct path's primary colours (rgba) */
+    int64_t X[3], Y[3];
+    struct edge e[3];
+    int64_t px0, px1, py0, py1;
+    struct plane_basis basis;
+};
+
+/* The direct kernel's colour planes, premultiplied by 1/w (the arithmetic of tri_varying_plane), or the
+ * constant colour `value`. */
+static void tri_direct_colors(struct span_direct *d, const struct tri_geometry *g, bool constant, const float *value)
 {
-    struct span_direct *d = &ts->dk;
-    d->z = span_plane_of(&ts->z);
-    d->w = span_plane_of(&ts->w);
-    const bool constant = tri_varying_constant(ctx, flat, 0);
     for (int c = 0; c < 4; c++) {
-        const int src = VARY_COLOR0 + c + color_offset;
         d->constant[c] = constant;
         if (constant) {
-            const struct span_plane fixed = { provoking->vary[src], 0.0f, 0.0f };   /* not read: keeps d defined */
-            d->value[c] = provoking->vary[src];
+            const struct span_plane fixed = { value[c], 0.0f, 0.0f };   /* not read: keeps d defined */
+            d->value[c] = value[c];
             d->c[c] = fixed;
         } else {
             struct plane p;
-            tri_varying_plane(&p, basis, v, src);
+            plane_setup(&p, &g->basis, g->col[0][c] * g->win[0][3], g->col[1][c] * g->win[1][3],
+                        g->col[2][c] * g->win[2][3]);
             d->value[c] = 0.0f;
             d->c[c] = span_plane_of(&p);
         }
     }
-    d->offset = ts->offset;
-    d->off = ts->offset ? ts->off : 0.0f;
+}
+
+/* The direct kernel's depth state. */
+static void tri_direct_depth(struct span_direct *d, const struct gl_context *ctx)
+{
     d->depth = ctx->fragment.depth_test && ctx->fb.depth;
     d->z16 = ctx->fb.depth_bits == 16;
     d->zwrite = ctx->fragment.depth_mask;
     d->func = ctx->fragment.depth_func - GL_NEVER;
+}
+
+/* The direct kernel's planes: z, 1/w (already in ts) and the four primary colour channels (g->col), the
+ * same values the general setup gives those slots. */
+static void tri_direct_setup(const struct gl_context *ctx, struct tri_shader *ts, const struct tri_geometry *g,
+                             const float *provoking_color, bool constant)
+{
+    struct span_direct *d = &ts->dk;
+    d->z = span_plane_of(&ts->z);
+    d->w = span_plane_of(&ts->w);
+    tri_direct_colors(d, g, constant, provoking_color);
+    d->offset = ts->offset;
+    d->off = ts->offset ? ts->off : 0.0f;
+    tri_direct_depth(d, ctx);
 }
 
 static bool is_front(const struct gl_context *ctx, bool ccw)
@@ -344,15 +369,6 @@ static bool is_front(const struct gl_context *ctx, bool ccw)
     return (ctx->polygon.front_face == GL_CCW) == ccw;
 }
 
-/* The state-free part of a triangle's setup: snapped positions, edges, bounding box and the plane
- * basis, in the vertex order setup uses after making the area positive. */
-struct tri_geometry {
-    const struct vertex *v[3];
-    int64_t X[3], Y[3];
-    struct edge e[3];
-    int64_t px0, px1, py0, py1;
-    struct plane_basis basis;
-};
 
 
 /* The covered runs of rows y0..y1 of g, in batches of at most TRI_RUN_BATCH rows, to fn(data, runs, n). */
@@ -372,7 +388,7 @@ static void tri_runs(const struct tri_geometry *g, int64_t y0, int64_t y1,
 static bool tri_snap(struct tri_geometry *g, int64_t *area)
 {
     for (int i = 0; i < 3; i++)
-        if (!snap(g->v[i]->win[0], &g->X[i]) || !snap(g->v[i]->win[1], &g->Y[i]))
+        if (!snap(g->win[i][0], &g->X[i]) || !snap(g->win[i][1], &g->Y[i]))
             return false;
     const int64_t *X = g->X, *Y = g->Y;
     *area = (X[0] - X[1]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[0] - Y[1]);
@@ -390,6 +406,8 @@ static bool tri_finish(struct tri_geometry *g, int64_t area, bool first_provokin
         const int a = first_provoking ? 1 : 0;
         const int b = a + 1;
         const struct vertex *tv = g->v[a]; g->v[a] = g->v[b]; g->v[b] = tv;
+        const float *tw = g->win[a]; g->win[a] = g->win[b]; g->win[b] = tw;
+        const float *tc = g->col[a]; g->col[a] = g->col[b]; g->col[b] = tc;
         int64_t t = X[a]; X[a] = X[b]; X[b] = t;
         t = Y[a]; Y[a] = Y[b]; Y[b] = t;
     }
@@ -427,10 +445,10 @@ static bool tri_finish(struct tri_geometry *g, int64_t area, bool first_provokin
         return false;
 
     /* Attribute planes from the float window positions. */
-    const struct vertex *const *v = g->v;
-    const float x0 = v[0]->win[0], y0 = v[0]->win[1];
-    const float dx01 = x0 - v[1]->win[0], dy01 = y0 - v[1]->win[1];
-    const float dx20 = v[2]->win[0] - x0, dy20 = v[2]->win[1] - y0;
+    const float *const *w = g->win;
+    const float x0 = w[0][0], y0 = w[0][1];
+    const float dx01 = x0 - w[1][0], dy01 = y0 - w[1][1];
+    const float dx20 = w[2][0] - x0, dy20 = w[2][1] - y0;
     const float ooa = 1.0f / (dx01 * dy20 - dy01 * dx20);
     const struct plane_basis basis = {
         x0, y0, dx01 * ooa, dy01 * ooa, dx20 * ooa, dy20 * ooa,
@@ -449,15 +467,22 @@ struct tri_job {
 
 /* The direct path (fragment_direct_rgba8_ok): a batch of runs goes to one kernel call, so a small
  * triangle pays the kernel's set-up once instead of once a row. */
+struct tri_direct {
+    struct framebuffer *fb;
+    const struct span_direct *dk;
+    int64_t box_width;
+};
+
 static void tri_direct_runs(void *data, const struct span_run *runs, int n)
 {
-    const struct tri_job *t = data;
-    struct framebuffer *fb = &t->ctx->fb;
-    /* Deferred clears: the rows the runs are in (a row belongs to one worker, tri_job_worker). */
+    const struct tri_direct *t = data;
+    struct framebuffer *fb = t->fb;
+    /* Deferred clears: the rows the runs are in (a row belongs to one worker, tri_job_worker and
+     * tri_bin_worker). */
     if (fb->pending_any)
         for (int r = 0; r < n; r++)
             framebuffer_resolve_row(fb, runs[r].y);
-    SPAN_DIRECT_KERNEL(t->g->px1 - t->g->px0 + 1)(&t->ts->dk, runs, n, fb->depth, fb->color, fb->width);
+    SPAN_DIRECT_KERNEL(t->box_width)(t->dk, runs, n, fb->depth, fb->color, fb->width);
 }
 
 /* The general path: each run through shade_run, with the shading thread's span. */
@@ -478,7 +503,8 @@ static void tri_general_runs(void *data, const struct span_run *runs, int n)
 static void tri_job_shade(const struct tri_job *t, struct span *sp, int64_t y0, int64_t y1)
 {
     if (t->ts->direct) {
-        tri_runs(t->g, y0, y1, tri_direct_runs, (void *)t);
+        struct tri_direct d = { &t->ctx->fb, &t->ts->dk, t->g->px1 - t->g->px0 + 1 };
+        tri_runs(t->g, y0, y1, tri_direct_runs, &d);
         return;
     }
     struct tri_general w = { t, sp };
@@ -506,18 +532,233 @@ static void tri_job_worker(void *arg, int worker, int workers, struct span *sp)
     }
 }
 
-/* The pool to spread a triangle over, or NULL to shade it on this thread: small triangles are not
- * worth a fork-join, and an active occlusion query counts into one shared total. */
-static struct raster_pool *tri_pool(struct gl_context *ctx, int64_t width, int64_t height)
+/* Whether a triangle's box is worth a fork-join of its own. */
+static bool tri_splits(int64_t width, int64_t height)
 {
-    if (ctx->raster_threads < 2 || height <= TRI_BAND_ROWS || width * height < TRI_PARALLEL_MIN_PIXELS ||
-        ctx->queries.active)
-        return NULL;
+    return height > TRI_BAND_ROWS && width * height >= TRI_PARALLEL_MIN_PIXELS;
+}
+
+/* The context's pool, started on first use (NULL if it cannot be). */
+static struct raster_pool *tri_pool_get(struct gl_context *ctx)
+{
     if (!ctx->raster_pool_tried) {
         ctx->raster_pool_tried = true;
         ctx->raster_pool = raster_pool_create(ctx->raster_threads);
     }
     return ctx->raster_pool;
+}
+
+/* The pool to spread a triangle over, or NULL to shade it on this thread: small triangles are not
+ * worth a fork-join, and an active occlusion query counts into one shared total. */
+static struct raster_pool *tri_pool(struct gl_context *ctx, int64_t width, int64_t height)
+{
+    if (ctx->raster_threads < 2 || !tri_splits(width, height) || ctx->queries.active)
+        return NULL;
+    return tri_pool_get(ctx);
+}
+
+/* Bins.  With more than one rasterizer thread, a direct-path triangle that is not split on its own
+ * (tri_splits) is only snapped and culled here: its positions and colours go to the context's bin,
+ * and the rest of its setup and its drawing wait until anything needs the buffers
+ * (framebuffer_sync_draws: framebuffer_resolve, glClear, present, framebuffer_free) or the bin is
+ * full.  Then the pool's workers draw the bin together.
+ *
+ * Rows are owned by bands (framebuffer_band_owned): band k belongs to worker k % workers, always the
+ * same one, so a band's colour and depth lines stay in that worker's
+ * cache from frame to frame.  Each worker has a list of the bin's triangles that touch its bands and
+ * draws them in submission order, only the rows of its own bands: each row sees the writes of drawing
+ * the triangles one by one, in their order, whatever the thread count.  A triangle across bands of
+ * two workers is set up by both, with the same arithmetic.  A bin of fewer than TRI_BIN_PARALLEL_MIN
+ * triangles is drawn on the calling thread alone: a fork-join costs tens of microseconds here. */
+enum { TRI_BIN_CAPACITY = 16384, TRI_BIN_BAND_ROWS = FB_BAND_ROWS, TRI_BIN_PARALLEL_MIN = 1024 };
+
+struct tri_binned {
+    int32_t X[3], Y[3];          /* snapped positions, submission order (|X|, |Y| < 2^30: snap) */
+    float win[3][4];
+    float col[3][4];             /* primary colours; only col[0], the provoking vertex's, when constant */
+    bool negative;               /* the area's sign (tri_finish swaps two vertices) */
+    bool first_provoking, constant;
+    bool depth, z16, zwrite;
+    unsigned char func;
+};
+
+struct tri_bin {
+    struct gl_context *ctx;
+    int count;
+    int workers;                 /* the lists are for this many workers (ctx->raster_threads) */
+    int listed[MYGL_MAX_RASTER_THREADS];
+    uint32_t *list;              /* worker w's triangles: list[w * TRI_BIN_CAPACITY ...] */
+    _Alignas(64) struct tri_binned t[TRI_BIN_CAPACITY];
+};
+
+/* Set up one binned triangle and draw its rows in the bands of `worker` of `workers`. */
+static void tri_bin_draw(struct framebuffer *fb, const struct tri_binned *q, int worker, int workers)
+{
+    struct tri_geometry g;
+    for (int i = 0; i < 3; i++) {
+        g.v[i] = NULL;
+        g.X[i] = q->X[i];
+        g.Y[i] = q->Y[i];
+        g.win[i] = q->win[i];
+        g.col[i] = q->constant ? q->col[0] : q->col[i];
+    }
+    if (!tri_finish(&g, q->negative ? -1 : 1, q->first_provoking, fb->width, fb->height))
+        return;
+    struct plane z, w;
+    plane_setup(&z, &g.basis, g.win[0][2], g.win[1][2], g.win[2][2]);
+    plane_setup(&w, &g.basis, g.win[0][3], g.win[1][3], g.win[2][3]);
+    struct span_direct dk;
+    dk.z = span_plane_of(&z);
+    dk.w = span_plane_of(&w);
+    tri_direct_colors(&dk, &g, q->constant, q->col[0]);
+    dk.offset = false;   /* polygon offset is never binned */
+    dk.off = 0.0f;
+    dk.depth = q->depth;
+    dk.z16 = q->z16;
+    dk.zwrite = q->zwrite;
+    dk.func = q->func;
+    struct tri_direct d = { fb, &dk, g.px1 - g.px0 + 1 };
+    if (workers == 1) {
+        tri_runs(&g, g.py0, g.py1, tri_direct_runs, &d);
+        return;
+    }
+    const int64_t first = g.py0 / TRI_BIN_BAND_ROWS;
+    for (int64_t k = first + (worker - first % workers + workers) % workers; k * TRI_BIN_BAND_ROWS <= g.py1;
+         k += workers)
+        tri_runs(&g, max64(g.py0, k * TRI_BIN_BAND_ROWS), min64(g.py1, k * TRI_BIN_BAND_ROWS + TRI_BIN_BAND_ROWS - 1),
+                 tri_direct_runs, &d);
+}
+
+struct tri_bin_job {
+    const struct tri_bin *bin;
+    const struct fb_band_job *then;
+};
+
+static void tri_bin_worker(void *arg, int worker, int workers, struct span *sp)
+{
+    (void)sp;
+    const struct tri_bin_job *job = arg;
+    const struct tri_bin *bin = job->bin;
+    struct framebuffer *fb = &bin->ctx->fb;
+    if (workers != bin->workers) {   /* not the pool the lists were made for (tri_bin_flush) */
+        if (worker == 0)
+            for (int i = 0; i < bin->count; i++)
+                tri_bin_draw(fb, &bin->t[i], 0, 1);
+        return;
+    }
+    const uint32_t *list = bin->list + (size_t)worker * TRI_BIN_CAPACITY;
+    for (int i = 0; i < bin->listed[worker]; i++)
+        tri_bin_draw(fb, &bin->t[list[i]], worker, workers);
+    if (job->then)
+        job->then->rows(job->then->arg, worker, workers);
+}
+
+/* framebuffer_sync_draws' flush_draws: draw the bin and empty it; with the pool, each worker then runs
+ * `then` (if any) for its bands. */
+static bool tri_bin_flush(void *owner, const struct fb_band_job *then)
+{
+    struct tri_bin *bin = owner;
+    struct gl_context *ctx = bin->ctx;
+    ctx->fb.draws_pending = false;
+    struct raster_pool *pool = bin->count >= TRI_BIN_PARALLEL_MIN ? tri_pool_get(ctx) : NULL;
+    /* a pool of fewer threads than the lists were made for draws on one thread, and does not run then */
+    const bool banded = pool && raster_pool_size(pool) == bin->workers;
+    const struct tri_bin_job job = { bin, banded ? then : NULL };
+    if (pool)
+        raster_pool_run(pool, tri_bin_worker, (void *)&job, ctx->span);
+    else
+        for (int i = 0; i < bin->count; i++)
+            tri_bin_draw(&ctx->fb, &bin->t[i], 0, 1);
+    bin->count = 0;
+    for (int w = 0; w < bin->workers; w++)
+        bin->listed[w] = 0;
+    return banded && then;
+}
+
+static struct tri_bin *tri_bin_get(struct gl_context *ctx)
+{
+    if (ctx->tri_bin)
+        return ctx->tri_bin;
+    struct tri_bin *bin = aligned_alloc(64, (sizeof(*bin) + 63) & ~(size_t)63);
+    const int workers = ctx->raster_threads;
+    uint32_t *list = malloc(sizeof(uint32_t) * TRI_BIN_CAPACITY * (size_t)workers);
+    if (!bin || !list) {
+        free(bin);
+        free(list);
+        return NULL;
+    }
+    bin->ctx = ctx;
+    bin->count = 0;
+    bin->workers = workers;
+    for (int w = 0; w < workers; w++)
+        bin->listed[w] = 0;
+    bin->list = list;
+    return ctx->tri_bin = bin;
+}
+
+void raster_triangle_bin_free(struct gl_context *ctx)
+{
+    if (ctx->tri_bin)
+        free(ctx->tri_bin->list);
+    free(ctx->tri_bin);
+    ctx->tri_bin = NULL;
+}
+
+/* Keep a snapped, culled direct-path triangle (g: positions, colours; area its signed area) in the bin;
+ * false to draw it now (it is split on its own, or there is no memory for the bin). */
+static bool tri_bin_add(struct gl_context *ctx, const struct tri_geometry *g, int64_t area,
+                        const float *provoking_color, bool constant)
+{
+    struct framebuffer *fb = &ctx->fb;
+    /* the box tri_finish gives, clipped to the buffer: empty, nothing to draw */
+    const int64_t *X = g->X, *Y = g->Y;
+    const int64_t xmin = min64(X[0], min64(X[1], X[2])), xmax = max64(X[0], max64(X[1], X[2]));
+    const int64_t ymin = min64(Y[0], min64(Y[1], Y[2])), ymax = max64(Y[0], max64(Y[1], Y[2]));
+    const int64_t px0 = max64(0, floor_div(xmin, 256)), px1 = min64(fb->width - 1, floor_div(xmax + 255, 256));
+    const int64_t py0 = max64(0, floor_div(ymin, 256)), py1 = min64(fb->height - 1, floor_div(ymax + 255, 256));
+    if (px0 > px1 || py0 > py1)
+        return true;
+    if (tri_splits(px1 - px0 + 1, py1 - py0 + 1))
+        return false;
+    struct tri_bin *bin = tri_bin_get(ctx);
+    if (!bin)
+        return false;
+    if (bin->count == TRI_BIN_CAPACITY)
+        framebuffer_sync_draws(fb);
+    const int index = bin->count++;
+    struct tri_binned *q = &bin->t[index];
+    for (int i = 0; i < 3; i++) {
+        q->X[i] = (int32_t)X[i];
+        q->Y[i] = (int32_t)Y[i];
+        memcpy(q->win[i], g->win[i], sizeof(q->win[i]));
+    }
+    if (constant)
+        memcpy(q->col[0], provoking_color, sizeof(q->col[0]));
+    else
+        for (int i = 0; i < 3; i++)
+            memcpy(q->col[i], g->col[i], sizeof(q->col[i]));
+    q->negative = area < 0;
+    q->first_provoking = ctx->polygon.provoking_vertex == GL_FIRST_VERTEX_CONVENTION;
+    q->constant = constant;
+    struct span_direct state;
+    tri_direct_depth(&state, ctx);
+    q->depth = state.depth;
+    q->z16 = state.z16;
+    q->zwrite = state.zwrite;
+    q->func = (unsigned char)state.func;
+    /* the lists of the workers whose bands rows py0..py1 touch */
+    const int workers = bin->workers;
+    const int64_t b0 = py0 / TRI_BIN_BAND_ROWS, b1 = py1 / TRI_BIN_BAND_ROWS;
+    for (int64_t k = b0; k <= b1 && k < b0 + workers; k++) {
+        const int w = (int)(k % workers);
+        bin->list[(size_t)w * TRI_BIN_CAPACITY + (size_t)bin->listed[w]++] = (uint32_t)index;
+    }
+    if (!fb->draws_pending) {
+        fb->draws_pending = true;
+        fb->flush_draws = tri_bin_flush;
+        fb->draws_owner = bin;
+    }
+    return true;
 }
 
 void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const struct vertex *v1,
@@ -541,6 +782,8 @@ void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const stru
         g.v[1] = &offset_copy[1];
         g.v[2] = &offset_copy[2];
     }
+    for (int i = 0; i < 3; i++)
+        g.win[i] = g.v[i]->win;
     int64_t area;
     if (!tri_snap(&g, &area) || area == 0)
         return;
@@ -551,6 +794,16 @@ void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const stru
         if (cull == GL_FRONT_AND_BACK || (cull == GL_FRONT && front) || (cull == GL_BACK && !front))
             return;
     }
+    /* Two-sided lighting: a back-facing triangle reads its colours from the back slots. */
+    const bool flat = ctx->polygon.shade_model == GL_FLAT;
+    const int color_offset = (ctx->draw.two_sided && !front) ? VARY_BCOLOR0 - VARY_COLOR0 : 0;
+    for (int i = 0; i < 3; i++)
+        g.col[i] = g.v[i]->vary + VARY_COLOR0 + color_offset;
+    const bool direct = fragment_direct_rgba8_ok(ctx);
+    if (direct && !any_offset && ctx->raster_threads > 1 &&
+        tri_bin_add(ctx, &g, area, provoking->vary + VARY_COLOR0 + color_offset, tri_varying_constant(ctx, flat, 0)))
+        return;
+    framebuffer_sync_draws(&ctx->fb);   /* the binned triangles come first */
     if (!tri_finish(&g, area, ctx->polygon.provoking_vertex == GL_FIRST_VERTEX_CONVENTION, ctx->fb.width,
                     ctx->fb.height))
         return;
@@ -562,12 +815,10 @@ void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const stru
     ts.offset = any_offset && !pipeline && !ctx->ops.raster_non_polygon &&
                 polygon_offset_setup(ctx, v[0], v[1], v[2], &ts.off);
 
-    /* Two-sided lighting: a back-facing triangle reads its colours from the back slots. */
-    const bool flat = ctx->polygon.shade_model == GL_FLAT;
-    const int color_offset = (ctx->draw.two_sided && !front) ? VARY_BCOLOR0 - VARY_COLOR0 : 0;
-    ts.direct = fragment_direct_rgba8_ok(ctx);
+    ts.direct = direct;
     if (ts.direct) {
-        tri_direct_setup(ctx, &ts, v, basis, provoking, color_offset, flat);
+        tri_direct_setup(ctx, &ts, &g, provoking->vary + VARY_COLOR0 + color_offset,
+                         tri_varying_constant(ctx, flat, 0));
     } else {
         ts.count = 0;
         for (int slot = 0; slot < VARY_COUNT; slot++)
@@ -624,6 +875,10 @@ bool raster_triangle_cover(int fb_width, int fb_height, const struct vertex *v0,
     g.v[0] = v0;
     g.v[1] = v1;
     g.v[2] = v2;
+    for (int i = 0; i < 3; i++) {
+        g.win[i] = g.v[i]->win;
+        g.col[i] = g.v[i]->vary;   /* not read */
+    }
     int64_t area;
     if (!tri_snap(&g, &area) || area == 0 || !tri_finish(&g, area, false, fb_width, fb_height))
         return false;
