@@ -61,13 +61,22 @@ struct framebuffer {
 
 enum { FB_PENDING_COLOR = 1, FB_PENDING_DEPTH = 2 };
 
-/* Threads that share a frame's rows own them in bands: band k, framebuffer rows k * FB_BAND_ROWS to
- * k * FB_BAND_ROWS + FB_BAND_ROWS - 1 (y down), belongs to thread k % threads. */
+/* Threads that share a frame's rows own them in bands of FB_BAND_ROWS rows: band k is framebuffer rows
+ * k * FB_BAND_ROWS to k * FB_BAND_ROWS + FB_BAND_ROWS - 1 (y down).  The owners repeat with a period
+ * of 3 * threads - 1 bands: thread 0, the calling thread, which also transforms, lights and bins
+ * while the others draw (rasterize/triangle.c), owns two bands of each period (0 and the middle
+ * one), every other thread three, in turn.  Always the same owner: a band's lines stay in one
+ * thread's cache from frame to frame. */
 enum { FB_BAND_ROWS = 32 };
 
-static inline bool framebuffer_band_owned(int y, int thread, int threads)
+static inline int framebuffer_band_owner(int64_t band, int threads)
 {
-    return (y / FB_BAND_ROWS) % threads == thread;
+    if (threads < 2)
+        return 0;
+    const int period = 3 * threads - 1, s = (int)(band % period);
+    if (s == 0 || s == period / 2)
+        return 0;
+    return 1 + (s - 1 - (s > period / 2)) % (threads - 1);
 }
 
 /* Draw the binned triangles: before anything else reads or writes the buffers (framebuffer_resolve,

@@ -160,7 +160,7 @@ struct present_job {
     uint32_t clear_row[PRESENT_CLEAR_ROW];
 };
 
-/* The rows of the bands of `thread` of `threads` (framebuffer_band_owned): all of them for one thread. */
+/* The rows of the bands of `thread` of `threads` (framebuffer_band_owner): all of them for one thread. */
 static void present_rows(void *arg, int thread, int threads)
 {
     const struct present_job *j = arg;
@@ -168,7 +168,7 @@ static void present_rows(void *arg, int thread, int threads)
     const struct osmesa_binding *b = j->b;
     for (int gl_row = 0; gl_row < j->height; gl_row++) {
         const int y = fb->height - 1 - gl_row;
-        if (threads > 1 && !framebuffer_band_owned(y, thread, threads))
+        if (threads > 1 && framebuffer_band_owner(y / FB_BAND_ROWS, threads) != thread)
             continue;
         const uint8_t *src = fb->color + (size_t)y * fb->width * 4;
         const int dst_row = b->y_up ? gl_row : j->height - 1 - gl_row;

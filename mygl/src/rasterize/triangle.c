@@ -24,9 +24,14 @@
 #include "config.h"
 
 #include <math.h>
+#include <pthread.h>
+#include <stdatomic.h>
 #include <stdlib.h>
 #if defined(__SSE2__)
 #include <emmintrin.h>
+#define CPU_RELAX() _mm_pause()
+#else
+#define CPU_RELAX() ((void)0)
 #endif
 #include <stdint.h>
 #include <string.h>
@@ -559,18 +564,24 @@ static struct raster_pool *tri_pool(struct gl_context *ctx, int64_t width, int64
 
 /* Bins.  With more than one rasterizer thread, a direct-path triangle that is not split on its own
  * (tri_splits) is only snapped and culled here: its positions and colours go to the context's bin,
- * and the rest of its setup and its drawing wait until anything needs the buffers
- * (framebuffer_sync_draws: framebuffer_resolve, glClear, present, framebuffer_free) or the bin is
- * full.  Then the pool's workers draw the bin together.
+ * and the rest of its setup and its drawing are done by the threads that own its rows.
  *
- * Rows are owned by bands (framebuffer_band_owned): band k belongs to worker k % workers, always the
- * same one, so a band's colour and depth lines stay in that worker's
- * cache from frame to frame.  Each worker has a list of the bin's triangles that touch its bands and
- * draws them in submission order, only the rows of its own bands: each row sees the writes of drawing
- * the triangles one by one, in their order, whatever the thread count.  A triangle across bands of
- * two workers is set up by both, with the same arithmetic.  A bin of fewer than TRI_BIN_PARALLEL_MIN
- * triangles is drawn on the calling thread alone: a fork-join costs tens of microseconds here. */
-enum { TRI_BIN_CAPACITY = 16384, TRI_BIN_BAND_ROWS = FB_BAND_ROWS, TRI_BIN_PARALLEL_MIN = 1024 };
+ * Rows are owned by bands (framebuffer_band_owner).  Each worker has a list of the bin's triangles
+ * that touch its bands and draws them in submission order, only the rows of its own bands: each row
+ * sees the writes of drawing the triangles one by one, in their order, whatever the thread count.  A
+ * triangle across bands of two workers is set up by both, with the same arithmetic.
+ *
+ * Once the bin holds TRI_BIN_STREAM_MIN triangles, workers 1..n-1 start drawing their lists while this
+ * thread goes on transforming and binning (tri_bin_stream).  This thread draws its own list when
+ * anything needs the buffers (framebuffer_sync_draws: framebuffer_resolve, glClear, present,
+ * framebuffer_free) or the bin is full, then waits for the others.  A bin that never reached
+ * TRI_BIN_STREAM_MIN is drawn here alone: waking a worker costs tens of microseconds here. */
+enum {
+    TRI_BIN_CAPACITY = 16384,
+    TRI_BIN_STREAM_MIN = 256,
+    TRI_BIN_PUBLISH = 32,        /* triangles between two publications of the lists' lengths */
+    TRI_BIN_SPIN = 4000,         /* polls before a streaming worker sleeps */
+};
 
 struct tri_binned {
     int32_t X[3], Y[3];          /* snapped positions, submission order (|X|, |Y| < 2^30: snap) */
@@ -582,12 +593,24 @@ struct tri_binned {
     unsigned char func;
 };
 
+/* Each group of fields on cache lines of its own: the workers read the first, this thread writes the
+ * second all the time. */
 struct tri_bin {
+    /* fixed while the workers draw */
     struct gl_context *ctx;
-    int count;
     int workers;                 /* the lists are for this many workers (ctx->raster_threads) */
-    int listed[MYGL_MAX_RASTER_THREADS];
     uint32_t *list;              /* worker w's triangles: list[w * TRI_BIN_CAPACITY ...] */
+    const struct fb_band_job *then;   /* what each worker does for its bands once its list is drawn */
+    /* this thread's */
+    _Alignas(64) int count;
+    bool streaming;              /* workers 1..n-1 are drawing (tri_bin_stream) */
+    int listed[MYGL_MAX_RASTER_THREADS];
+    /* written here, read by the streaming workers */
+    _Alignas(64) atomic_int published[MYGL_MAX_RASTER_THREADS];   /* list lengths they may draw */
+    _Alignas(64) atomic_bool closed;   /* published is final, and so is `then` */
+    _Alignas(64) atomic_int asleep;    /* streaming workers waiting on `more` */
+    pthread_mutex_t lock;
+    pthread_cond_t more;
     _Alignas(64) struct tri_binned t[TRI_BIN_CAPACITY];
 };
 
@@ -622,53 +645,110 @@ static void tri_bin_draw(struct framebuffer *fb, const struct tri_binned *q, int
         tri_runs(&g, g.py0, g.py1, tri_direct_runs, &d);
         return;
     }
-    const int64_t first = g.py0 / TRI_BIN_BAND_ROWS;
-    for (int64_t k = first + (worker - first % workers + workers) % workers; k * TRI_BIN_BAND_ROWS <= g.py1;
-         k += workers)
-        tri_runs(&g, max64(g.py0, k * TRI_BIN_BAND_ROWS), min64(g.py1, k * TRI_BIN_BAND_ROWS + TRI_BIN_BAND_ROWS - 1),
-                 tri_direct_runs, &d);
+    /* this worker's bands, consecutive ones in one tri_runs */
+    int64_t from = -1;
+    for (int64_t k = g.py0 / FB_BAND_ROWS; k * FB_BAND_ROWS <= g.py1; k++) {
+        const bool mine = framebuffer_band_owner(k, workers) == worker;
+        if (mine && from < 0)
+            from = max64(g.py0, k * FB_BAND_ROWS);
+        else if (!mine && from >= 0) {
+            tri_runs(&g, from, k * FB_BAND_ROWS - 1, tri_direct_runs, &d);
+            from = -1;
+        }
+    }
+    if (from >= 0)
+        tri_runs(&g, from, g.py1, tri_direct_runs, &d);
 }
 
-struct tri_bin_job {
-    const struct tri_bin *bin;
-    const struct fb_band_job *then;
-};
-
-static void tri_bin_worker(void *arg, int worker, int workers, struct span *sp)
+/* A streaming worker (1..n-1): draw its list as this thread publishes it until the bin is closed, then
+ * do `then` for its bands. */
+static void tri_bin_stream(void *arg, int worker, int workers, struct span *sp)
 {
     (void)sp;
-    const struct tri_bin_job *job = arg;
-    const struct tri_bin *bin = job->bin;
+    struct tri_bin *bin = arg;
     struct framebuffer *fb = &bin->ctx->fb;
-    if (workers != bin->workers) {   /* not the pool the lists were made for (tri_bin_flush) */
-        if (worker == 0)
-            for (int i = 0; i < bin->count; i++)
-                tri_bin_draw(fb, &bin->t[i], 0, 1);
-        return;
-    }
     const uint32_t *list = bin->list + (size_t)worker * TRI_BIN_CAPACITY;
-    for (int i = 0; i < bin->listed[worker]; i++)
-        tri_bin_draw(fb, &bin->t[list[i]], worker, workers);
-    if (job->then)
-        job->then->rows(job->then->arg, worker, workers);
+    int done = 0;
+    for (;;) {
+        const bool closed = atomic_load_explicit(&bin->closed, memory_order_acquire);
+        const int n = atomic_load_explicit(&bin->published[worker], memory_order_acquire);
+        while (done < n)
+            tri_bin_draw(fb, &bin->t[list[done++]], worker, workers);
+        if (closed)
+            break;
+        for (int spins = 0; atomic_load_explicit(&bin->published[worker], memory_order_acquire) == done &&
+                            !atomic_load_explicit(&bin->closed, memory_order_acquire); spins++) {
+            if (spins < TRI_BIN_SPIN) {
+                CPU_RELAX();
+                continue;
+            }
+            /* sleep: announced before the last look, as tri_bin_publish publishes before it looks */
+            pthread_mutex_lock(&bin->lock);
+            atomic_fetch_add(&bin->asleep, 1);
+            while (atomic_load(&bin->published[worker]) == done && !atomic_load(&bin->closed))
+                pthread_cond_wait(&bin->more, &bin->lock);
+            atomic_fetch_sub(&bin->asleep, 1);
+            pthread_mutex_unlock(&bin->lock);
+            break;
+        }
+    }
+    if (bin->then)
+        bin->then->rows(bin->then->arg, worker, workers);
 }
 
-/* framebuffer_sync_draws' flush_draws: draw the bin and empty it; with the pool, each worker then runs
- * `then` (if any) for its bands. */
+/* Make the lists so far visible to the streaming workers (and close the bin when `close`), waking any
+ * that sleep. */
+static void tri_bin_publish(struct tri_bin *bin, bool close)
+{
+    for (int w = 1; w < bin->workers; w++)
+        atomic_store(&bin->published[w], bin->listed[w]);
+    if (close)
+        atomic_store(&bin->closed, true);
+    if (atomic_load(&bin->asleep)) {
+        pthread_mutex_lock(&bin->lock);
+        pthread_cond_broadcast(&bin->more);
+        pthread_mutex_unlock(&bin->lock);
+    }
+}
+
+/* Start the workers on the bin; false if there is no pool of the lists' size. */
+static bool tri_bin_start(struct tri_bin *bin)
+{
+    struct raster_pool *pool = tri_pool_get(bin->ctx);
+    if (!pool || raster_pool_size(pool) != bin->workers)
+        return false;
+    bin->streaming = true;
+    tri_bin_publish(bin, false);
+    raster_pool_start(pool, tri_bin_stream, bin);
+    return true;
+}
+
+/* framebuffer_sync_draws' flush_draws: draw the bin and empty it.  When the workers drew it, each then
+ * runs `then` for its bands and this returns true. */
 static bool tri_bin_flush(void *owner, const struct fb_band_job *then)
 {
     struct tri_bin *bin = owner;
     struct gl_context *ctx = bin->ctx;
-    ctx->fb.draws_pending = false;
-    struct raster_pool *pool = bin->count >= TRI_BIN_PARALLEL_MIN ? tri_pool_get(ctx) : NULL;
-    /* a pool of fewer threads than the lists were made for draws on one thread, and does not run then */
-    const bool banded = pool && raster_pool_size(pool) == bin->workers;
-    const struct tri_bin_job job = { bin, banded ? then : NULL };
-    if (pool)
-        raster_pool_run(pool, tri_bin_worker, (void *)&job, ctx->span);
-    else
+    struct framebuffer *fb = &ctx->fb;
+    fb->draws_pending = false;
+    bool banded = bin->streaming;
+    if (banded) {
+        bin->then = then;
+        tri_bin_publish(bin, true);
+        for (int i = 0; i < bin->listed[0]; i++)
+            tri_bin_draw(fb, &bin->t[bin->list[i]], 0, bin->workers);
+        if (then)
+            then->rows(then->arg, 0, bin->workers);
+        raster_pool_wait(ctx->raster_pool);
+        bin->streaming = false;
+        bin->then = NULL;
+        atomic_store(&bin->closed, false);
+        for (int w = 1; w < bin->workers; w++)
+            atomic_store_explicit(&bin->published[w], 0, memory_order_relaxed);
+    } else {
         for (int i = 0; i < bin->count; i++)
-            tri_bin_draw(&ctx->fb, &bin->t[i], 0, 1);
+            tri_bin_draw(fb, &bin->t[i], 0, 1);
+    }
     bin->count = 0;
     for (int w = 0; w < bin->workers; w++)
         bin->listed[w] = 0;
@@ -688,24 +768,34 @@ static struct tri_bin *tri_bin_get(struct gl_context *ctx)
         return NULL;
     }
     bin->ctx = ctx;
-    bin->count = 0;
     bin->workers = workers;
-    for (int w = 0; w < workers; w++)
-        bin->listed[w] = 0;
     bin->list = list;
+    bin->then = NULL;
+    bin->count = 0;
+    bin->streaming = false;
+    for (int w = 0; w < MYGL_MAX_RASTER_THREADS; w++) {
+        bin->listed[w] = 0;
+        atomic_init(&bin->published[w], 0);
+    }
+    atomic_init(&bin->closed, false);
+    atomic_init(&bin->asleep, 0);
+    pthread_mutex_init(&bin->lock, NULL);
+    pthread_cond_init(&bin->more, NULL);
     return ctx->tri_bin = bin;
 }
 
 void raster_triangle_bin_free(struct gl_context *ctx)
 {
-    if (ctx->tri_bin)
-        free(ctx->tri_bin->list);
-    free(ctx->tri_bin);
+    struct tri_bin *bin = ctx->tri_bin;
+    if (!bin)
+        return;
+    pthread_cond_destroy(&bin->more);
+    pthread_mutex_destroy(&bin->lock);
+    free(bin->list);
+    free(bin);
     ctx->tri_bin = NULL;
 }
 
-/* Keep a snapped, culled direct-path triangle (g: positions, colours; area its signed area) in the bin;
- * false to draw it now (it is split on its own, or there is no memory for the bin). */
 static bool tri_bin_add(struct gl_context *ctx, const struct tri_geometry *g, int64_t area,
                         const float *provoking_color, bool constant)
 {
@@ -746,17 +836,28 @@ static bool tri_bin_add(struct gl_context *ctx, const struct tri_geometry *g, in
     q->z16 = state.z16;
     q->zwrite = state.zwrite;
     q->func = (unsigned char)state.func;
-    /* the lists of the workers whose bands rows py0..py1 touch */
+    /* the lists of the workers whose bands rows py0..py1 touch, each once */
     const int workers = bin->workers;
-    const int64_t b0 = py0 / TRI_BIN_BAND_ROWS, b1 = py1 / TRI_BIN_BAND_ROWS;
-    for (int64_t k = b0; k <= b1 && k < b0 + workers; k++) {
-        const int w = (int)(k % workers);
+    unsigned listed = 0;
+    for (int64_t k = py0 / FB_BAND_ROWS; k * FB_BAND_ROWS <= py1; k++) {
+        const int w = framebuffer_band_owner(k, workers);
+        if (listed & (1u << w))
+            continue;
+        listed |= 1u << w;
         bin->list[(size_t)w * TRI_BIN_CAPACITY + (size_t)bin->listed[w]++] = (uint32_t)index;
+        if (listed == (1u << workers) - 1u)
+            break;
     }
     if (!fb->draws_pending) {
         fb->draws_pending = true;
         fb->flush_draws = tri_bin_flush;
         fb->draws_owner = bin;
+    }
+    if (bin->streaming) {
+        if (bin->count % TRI_BIN_PUBLISH == 0)
+            tri_bin_publish(bin, false);
+    } else if (bin->count == TRI_BIN_STREAM_MIN) {
+        tri_bin_start(bin);
     }
     return true;
 }
