@@ -29,9 +29,9 @@ enum fb_color_type {
     FB_COLOR_B5G6R5,       /* OSMESA_RGB_565 with GL_UNSIGNED_SHORT_5_6_5 */
 };
 
-/* Work over rows done by each thread for the bands it owns: rows(arg, thread, threads). */
+/* Work on the rows of one band (FB_BAND_ROWS), done by the thread that has just drawn the band. */
 struct fb_band_job {
-    void (*rows)(void *arg, int thread, int threads);
+    void (*band)(void *arg, int band);
     void *arg;
 };
 
@@ -61,23 +61,9 @@ struct framebuffer {
 
 enum { FB_PENDING_COLOR = 1, FB_PENDING_DEPTH = 2 };
 
-/* Threads that share a frame's rows own them in bands of FB_BAND_ROWS rows: band k is framebuffer rows
- * k * FB_BAND_ROWS to k * FB_BAND_ROWS + FB_BAND_ROWS - 1 (y down).  The owners repeat with a period
- * of 3 * threads - 1 bands: thread 0, the calling thread, which also transforms, lights and bins
- * while the others draw (rasterize/triangle.c), owns two bands of each period (0 and the middle
- * one), every other thread three, in turn.  Always the same owner: a band's lines stay in one
- * thread's cache from frame to frame. */
+/* Threads that share the drawing of a frame take its rows in bands of FB_BAND_ROWS: band k is
+ * framebuffer rows k * FB_BAND_ROWS to k * FB_BAND_ROWS + FB_BAND_ROWS - 1 (y down). */
 enum { FB_BAND_ROWS = 32 };
-
-static inline int framebuffer_band_owner(int64_t band, int threads)
-{
-    if (threads < 2)
-        return 0;
-    const int period = 3 * threads - 1, s = (int)(band % period);
-    if (s == 0 || s == period / 2)
-        return 0;
-    return 1 + (s - 1 - (s > period / 2)) % (threads - 1);
-}
 
 /* Draw the binned triangles: before anything else reads or writes the buffers (framebuffer_resolve,
  * deferred_clear.h, does it).  On the rasterizer pool's workers it does nothing: the calling thread
@@ -88,9 +74,9 @@ static inline void framebuffer_sync_draws(struct framebuffer *fb)
         fb->flush_draws(fb->draws_owner, NULL);
 }
 
-/* The same, and when the rasterizer threads draw them, each thread then runs then->rows for the rows
- * it owns (present.c: the rows it has just drawn are in its cache).  Returns whether it did; if not,
- * the caller does all the rows itself. */
+/* The same, and when the rasterizer threads draw them, the thread that draws a band then runs
+ * then->band for it (present.c: the rows it has just drawn are in its cache).  Returns whether that was
+ * done for every band; if not, the caller does them all itself. */
 static inline bool framebuffer_sync_draws_then(struct framebuffer *fb, const struct fb_band_job *then)
 {
     return fb->draws_pending && fb->flush_draws(fb->draws_owner, then);

@@ -149,7 +149,7 @@ static void write_clear_row(uint8_t *dst, int width, GLenum format, bool streami
                   format, streaming);
 }
 
-/* What present_rows needs: the user's buffer and how the rows go there. */
+/* What present_band needs: the user's buffer and how the rows go there. */
 struct present_job {
     const struct framebuffer *fb;
     const struct osmesa_binding *b;
@@ -160,16 +160,17 @@ struct present_job {
     uint32_t clear_row[PRESENT_CLEAR_ROW];
 };
 
-/* The rows of the bands of `thread` of `threads` (framebuffer_band_owner): all of them for one thread. */
-static void present_rows(void *arg, int thread, int threads)
+/* The rows of framebuffer band `band` (FB_BAND_ROWS) that go to the user's buffer. */
+static void present_band(void *arg, int band)
 {
     const struct present_job *j = arg;
     const struct framebuffer *fb = j->fb;
     const struct osmesa_binding *b = j->b;
-    for (int gl_row = 0; gl_row < j->height; gl_row++) {
-        const int y = fb->height - 1 - gl_row;
-        if (threads > 1 && framebuffer_band_owner(y / FB_BAND_ROWS, threads) != thread)
-            continue;
+    const int first = fb->height - j->height;   /* the top framebuffer row that is presented */
+    const int y0 = band * FB_BAND_ROWS < first ? first : band * FB_BAND_ROWS;
+    const int y1 = band * FB_BAND_ROWS + FB_BAND_ROWS < fb->height ? band * FB_BAND_ROWS + FB_BAND_ROWS : fb->height;
+    for (int y = y0; y < y1; y++) {
+        const int gl_row = fb->height - 1 - y;
         const uint8_t *src = fb->color + (size_t)y * fb->width * 4;
         const int dst_row = b->y_up ? gl_row : j->height - 1 - gl_row;
         uint8_t *dst = (uint8_t *)b->buffer + (size_t)dst_row * j->stride;
@@ -214,9 +215,10 @@ void present_flush(struct gl_context *ctx)
         for (int i = 0; i < PRESENT_CLEAR_ROW; i++)
             job.clear_row[i] = fb->pending_color;
     /* With binned triangles to draw, the threads that draw them present their own rows. */
-    const struct fb_band_job then = { present_rows, &job };
+    const struct fb_band_job then = { present_band, &job };
     if (!framebuffer_sync_draws_then(fb, &then))
-        present_rows(&job, 0, 1);
+        for (int band = 0; band * FB_BAND_ROWS < fb->height; band++)
+            present_band(&job, band);
     if (b->depth_copy)
         present_depth_copy(ctx);
 }

@@ -24,14 +24,10 @@
 #include "config.h"
 
 #include <math.h>
-#include <pthread.h>
 #include <stdatomic.h>
 #include <stdlib.h>
 #if defined(__SSE2__)
 #include <emmintrin.h>
-#define CPU_RELAX() _mm_pause()
-#else
-#define CPU_RELAX() ((void)0)
 #endif
 #include <stdint.h>
 #include <string.h>
@@ -563,25 +559,25 @@ static struct raster_pool *tri_pool(struct gl_context *ctx, int64_t width, int64
 }
 
 /* Bins.  With more than one rasterizer thread, a direct-path triangle that is not split on its own
- * (tri_splits) is only snapped and culled here: its positions and colours go to the context's bin,
- * and the rest of its setup and its drawing are done by the threads that own its rows.
+ * (tri_splits) is only snapped and culled here: its positions and colours go to the context's bin, and
+ * the rest of its setup and its drawing wait until anything needs the buffers (framebuffer_sync_draws:
+ * framebuffer_resolve, glClear, present, framebuffer_free) or the bin is full.
  *
- * Rows are owned by bands (framebuffer_band_owner).  Each worker has a list of the bin's triangles
- * that touch its bands and draws them in submission order, only the rows of its own bands: each row
- * sees the writes of drawing the triangles one by one, in their order, whatever the thread count.  A
- * triangle across bands of two workers is set up by both, with the same arithmetic.
- *
- * Once the bin holds TRI_BIN_STREAM_MIN triangles, workers 1..n-1 start drawing their lists while this
- * thread goes on transforming and binning (tri_bin_stream).  This thread draws its own list when
- * anything needs the buffers (framebuffer_sync_draws: framebuffer_resolve, glClear, present,
- * framebuffer_free) or the bin is full, then waits for the others.  A bin that never reached
- * TRI_BIN_STREAM_MIN is drawn here alone: waking a worker costs tens of microseconds here. */
+ * The bin keeps, for each band of rows (FB_BAND_ROWS), the list of its triangles that touch the band,
+ * in submission order.  The pool's threads take bands one at a time from a shared counter and draw
+ * each band's list, only the rows of that band: each row sees the writes of drawing the triangles one
+ * by one, in their order, whatever the thread count and whichever thread takes the band.  A triangle
+ * across several bands is set up once for each, with the same arithmetic.  Taking bands as they come
+ * keeps every thread busy even when one of them runs slowly (a busy host).  A bin of fewer than
+ * TRI_BIN_PARALLEL_MIN triangles is drawn on the calling thread alone: waking the workers costs tens of
+ * microseconds. */
 enum {
     TRI_BIN_CAPACITY = 16384,
-    TRI_BIN_STREAM_MIN = 256,
-    TRI_BIN_PUBLISH = 32,        /* triangles between two publications of the lists' lengths */
-    TRI_BIN_SPIN = 4000,         /* polls before a streaming worker sleeps */
+    TRI_BIN_ENTRIES = 4 * TRI_BIN_CAPACITY,                         /* (triangle, band) pairs */
+    TRI_BIN_MAX_BANDS = (MYGL_MAX_VIEWPORT_DIM + FB_BAND_ROWS - 1) / FB_BAND_ROWS,
+    TRI_BIN_PARALLEL_MIN = 1024,
 };
+#define TRI_BIN_NONE UINT32_MAX
 
 struct tri_binned {
     int32_t X[3], Y[3];          /* snapped positions, submission order (|X|, |Y| < 2^30: snap) */
@@ -593,29 +589,23 @@ struct tri_binned {
     unsigned char func;
 };
 
-/* Each group of fields on cache lines of its own: the workers read the first, this thread writes the
- * second all the time. */
+struct tri_bin_entry {
+    uint32_t tri;                /* index in t */
+    uint32_t next;               /* the band's next entry, TRI_BIN_NONE at its end */
+};
+
 struct tri_bin {
-    /* fixed while the workers draw */
     struct gl_context *ctx;
-    int workers;                 /* the lists are for this many workers (ctx->raster_threads) */
-    uint32_t *list;              /* worker w's triangles: list[w * TRI_BIN_CAPACITY ...] */
-    const struct fb_band_job *then;   /* what each worker does for its bands once its list is drawn */
-    /* this thread's */
-    _Alignas(64) int count;
-    bool streaming;              /* workers 1..n-1 are drawing (tri_bin_stream) */
-    int listed[MYGL_MAX_RASTER_THREADS];
-    /* written here, read by the streaming workers */
-    _Alignas(64) atomic_int published[MYGL_MAX_RASTER_THREADS];   /* list lengths they may draw */
-    _Alignas(64) atomic_bool closed;   /* published is final, and so is `then` */
-    _Alignas(64) atomic_int asleep;    /* streaming workers waiting on `more` */
-    pthread_mutex_t lock;
-    pthread_cond_t more;
+    int count, entries;
+    const struct fb_band_job *then;   /* what a thread does for a band once it has drawn it */
+    uint32_t head[TRI_BIN_MAX_BANDS], tail[TRI_BIN_MAX_BANDS];   /* each band's first and last entry */
+    struct tri_bin_entry entry[TRI_BIN_ENTRIES];
+    _Alignas(64) atomic_int next_band;   /* the next band for a thread to take */
     _Alignas(64) struct tri_binned t[TRI_BIN_CAPACITY];
 };
 
-/* Set up one binned triangle and draw its rows in the bands of `worker` of `workers`. */
-static void tri_bin_draw(struct framebuffer *fb, const struct tri_binned *q, int worker, int workers)
+/* Set up one binned triangle and draw its rows in band `band` (all its rows when band < 0). */
+static void tri_bin_draw(struct framebuffer *fb, const struct tri_binned *q, int band)
 {
     struct tri_geometry g;
     for (int i = 0; i < 3; i++) {
@@ -641,161 +631,85 @@ static void tri_bin_draw(struct framebuffer *fb, const struct tri_binned *q, int
     dk.zwrite = q->zwrite;
     dk.func = q->func;
     struct tri_direct d = { fb, &dk, g.px1 - g.px0 + 1 };
-    if (workers == 1) {
+    if (band < 0)
         tri_runs(&g, g.py0, g.py1, tri_direct_runs, &d);
-        return;
-    }
-    /* this worker's bands, consecutive ones in one tri_runs */
-    int64_t from = -1;
-    for (int64_t k = g.py0 / FB_BAND_ROWS; k * FB_BAND_ROWS <= g.py1; k++) {
-        const bool mine = framebuffer_band_owner(k, workers) == worker;
-        if (mine && from < 0)
-            from = max64(g.py0, k * FB_BAND_ROWS);
-        else if (!mine && from >= 0) {
-            tri_runs(&g, from, k * FB_BAND_ROWS - 1, tri_direct_runs, &d);
-            from = -1;
-        }
-    }
-    if (from >= 0)
-        tri_runs(&g, from, g.py1, tri_direct_runs, &d);
+    else
+        tri_runs(&g, max64(g.py0, (int64_t)band * FB_BAND_ROWS),
+                 min64(g.py1, (int64_t)band * FB_BAND_ROWS + FB_BAND_ROWS - 1), tri_direct_runs, &d);
 }
 
-/* A streaming worker (1..n-1): draw its list as this thread publishes it until the bin is closed, then
- * do `then` for its bands. */
-static void tri_bin_stream(void *arg, int worker, int workers, struct span *sp)
+/* A pool thread: bands until there are none left. */
+static void tri_bin_worker(void *arg, int worker, int workers, struct span *sp)
 {
+    (void)worker;
+    (void)workers;
     (void)sp;
     struct tri_bin *bin = arg;
     struct framebuffer *fb = &bin->ctx->fb;
-    const uint32_t *list = bin->list + (size_t)worker * TRI_BIN_CAPACITY;
-    int done = 0;
+    const int bands = (fb->height + FB_BAND_ROWS - 1) / FB_BAND_ROWS;
     for (;;) {
-        const bool closed = atomic_load_explicit(&bin->closed, memory_order_acquire);
-        const int n = atomic_load_explicit(&bin->published[worker], memory_order_acquire);
-        while (done < n)
-            tri_bin_draw(fb, &bin->t[list[done++]], worker, workers);
-        if (closed)
-            break;
-        for (int spins = 0; atomic_load_explicit(&bin->published[worker], memory_order_acquire) == done &&
-                            !atomic_load_explicit(&bin->closed, memory_order_acquire); spins++) {
-            if (spins < TRI_BIN_SPIN) {
-                CPU_RELAX();
-                continue;
-            }
-            /* sleep: announced before the last look, as tri_bin_publish publishes before it looks */
-            pthread_mutex_lock(&bin->lock);
-            atomic_fetch_add(&bin->asleep, 1);
-            while (atomic_load(&bin->published[worker]) == done && !atomic_load(&bin->closed))
-                pthread_cond_wait(&bin->more, &bin->lock);
-            atomic_fetch_sub(&bin->asleep, 1);
-            pthread_mutex_unlock(&bin->lock);
-            break;
-        }
-    }
-    if (bin->then)
-        bin->then->rows(bin->then->arg, worker, workers);
-}
-
-/* Make the lists so far visible to the streaming workers (and close the bin when `close`), waking any
- * that sleep. */
-static void tri_bin_publish(struct tri_bin *bin, bool close)
-{
-    for (int w = 1; w < bin->workers; w++)
-        atomic_store(&bin->published[w], bin->listed[w]);
-    if (close)
-        atomic_store(&bin->closed, true);
-    if (atomic_load(&bin->asleep)) {
-        pthread_mutex_lock(&bin->lock);
-        pthread_cond_broadcast(&bin->more);
-        pthread_mutex_unlock(&bin->lock);
+        const int band = atomic_fetch_add_explicit(&bin->next_band, 1, memory_order_relaxed);
+        if (band >= bands)
+            return;
+        for (uint32_t e = bin->head[band]; e != TRI_BIN_NONE; e = bin->entry[e].next)
+            tri_bin_draw(fb, &bin->t[bin->entry[e].tri], band);
+        if (bin->then)
+            bin->then->band(bin->then->arg, band);
     }
 }
 
-/* Start the workers on the bin; false if there is no pool of the lists' size. */
-static bool tri_bin_start(struct tri_bin *bin)
+static void tri_bin_empty(struct tri_bin *bin)
 {
-    struct raster_pool *pool = tri_pool_get(bin->ctx);
-    if (!pool || raster_pool_size(pool) != bin->workers)
-        return false;
-    bin->streaming = true;
-    tri_bin_publish(bin, false);
-    raster_pool_start(pool, tri_bin_stream, bin);
-    return true;
+    bin->count = 0;
+    bin->entries = 0;
+    for (int k = 0; k < TRI_BIN_MAX_BANDS; k++)
+        bin->head[k] = TRI_BIN_NONE;
 }
 
-/* framebuffer_sync_draws' flush_draws: draw the bin and empty it.  When the workers drew it, each then
- * runs `then` for its bands and this returns true. */
+/* framebuffer_sync_draws' flush_draws: draw the bin and empty it.  When the pool drew it, `then` (if
+ * any) was done for every band and this returns true. */
 static bool tri_bin_flush(void *owner, const struct fb_band_job *then)
 {
     struct tri_bin *bin = owner;
     struct gl_context *ctx = bin->ctx;
-    struct framebuffer *fb = &ctx->fb;
-    fb->draws_pending = false;
-    bool banded = bin->streaming;
-    if (banded) {
+    ctx->fb.draws_pending = false;
+    struct raster_pool *pool = bin->count >= TRI_BIN_PARALLEL_MIN ? tri_pool_get(ctx) : NULL;
+    if (pool) {
         bin->then = then;
-        tri_bin_publish(bin, true);
-        for (int i = 0; i < bin->listed[0]; i++)
-            tri_bin_draw(fb, &bin->t[bin->list[i]], 0, bin->workers);
-        if (then)
-            then->rows(then->arg, 0, bin->workers);
-        raster_pool_wait(ctx->raster_pool);
-        bin->streaming = false;
+        atomic_store_explicit(&bin->next_band, 0, memory_order_relaxed);
+        raster_pool_run(pool, tri_bin_worker, bin, ctx->span);
         bin->then = NULL;
-        atomic_store(&bin->closed, false);
-        for (int w = 1; w < bin->workers; w++)
-            atomic_store_explicit(&bin->published[w], 0, memory_order_relaxed);
     } else {
         for (int i = 0; i < bin->count; i++)
-            tri_bin_draw(fb, &bin->t[i], 0, 1);
+            tri_bin_draw(&ctx->fb, &bin->t[i], -1);
     }
-    bin->count = 0;
-    for (int w = 0; w < bin->workers; w++)
-        bin->listed[w] = 0;
-    return banded && then;
+    tri_bin_empty(bin);
+    return pool && then;
 }
 
 static struct tri_bin *tri_bin_get(struct gl_context *ctx)
 {
-    if (ctx->tri_bin)
-        return ctx->tri_bin;
-    struct tri_bin *bin = aligned_alloc(64, (sizeof(*bin) + 63) & ~(size_t)63);
-    const int workers = ctx->raster_threads;
-    uint32_t *list = malloc(sizeof(uint32_t) * TRI_BIN_CAPACITY * (size_t)workers);
-    if (!bin || !list) {
-        free(bin);
-        free(list);
-        return NULL;
+    if (!ctx->tri_bin) {
+        struct tri_bin *bin = aligned_alloc(64, (sizeof(*bin) + 63) & ~(size_t)63);
+        if (!bin)
+            return NULL;
+        bin->ctx = ctx;
+        bin->then = NULL;
+        atomic_init(&bin->next_band, 0);
+        tri_bin_empty(bin);
+        ctx->tri_bin = bin;
     }
-    bin->ctx = ctx;
-    bin->workers = workers;
-    bin->list = list;
-    bin->then = NULL;
-    bin->count = 0;
-    bin->streaming = false;
-    for (int w = 0; w < MYGL_MAX_RASTER_THREADS; w++) {
-        bin->listed[w] = 0;
-        atomic_init(&bin->published[w], 0);
-    }
-    atomic_init(&bin->closed, false);
-    atomic_init(&bin->asleep, 0);
-    pthread_mutex_init(&bin->lock, NULL);
-    pthread_cond_init(&bin->more, NULL);
-    return ctx->tri_bin = bin;
+    return ctx->tri_bin;
 }
 
 void raster_triangle_bin_free(struct gl_context *ctx)
 {
-    struct tri_bin *bin = ctx->tri_bin;
-    if (!bin)
-        return;
-    pthread_cond_destroy(&bin->more);
-    pthread_mutex_destroy(&bin->lock);
-    free(bin->list);
-    free(bin);
+    free(ctx->tri_bin);
     ctx->tri_bin = NULL;
 }
 
+/* Keep a snapped, culled direct-path triangle (g: positions, colours; area its signed area) in the bin;
+ * false to draw it now (it is split on its own, or there is no memory for the bin). */
 static bool tri_bin_add(struct gl_context *ctx, const struct tri_geometry *g, int64_t area,
                         const float *provoking_color, bool constant)
 {
@@ -808,14 +722,15 @@ static bool tri_bin_add(struct gl_context *ctx, const struct tri_geometry *g, in
     const int64_t py0 = max64(0, floor_div(ymin, 256)), py1 = min64(fb->height - 1, floor_div(ymax + 255, 256));
     if (px0 > px1 || py0 > py1)
         return true;
-    if (tri_splits(px1 - px0 + 1, py1 - py0 + 1))
+    if (tri_splits(px1 - px0 + 1, py1 - py0 + 1) || fb->height > MYGL_MAX_VIEWPORT_DIM)
         return false;
     struct tri_bin *bin = tri_bin_get(ctx);
     if (!bin)
         return false;
-    if (bin->count == TRI_BIN_CAPACITY)
+    const int b0 = (int)(py0 / FB_BAND_ROWS), b1 = (int)(py1 / FB_BAND_ROWS);
+    if (bin->count == TRI_BIN_CAPACITY || bin->entries + (b1 - b0 + 1) > TRI_BIN_ENTRIES)
         framebuffer_sync_draws(fb);
-    const int index = bin->count++;
+    const uint32_t index = (uint32_t)bin->count++;
     struct tri_binned *q = &bin->t[index];
     for (int i = 0; i < 3; i++) {
         q->X[i] = (int32_t)X[i];
@@ -836,28 +751,20 @@ static bool tri_bin_add(struct gl_context *ctx, const struct tri_geometry *g, in
     q->z16 = state.z16;
     q->zwrite = state.zwrite;
     q->func = (unsigned char)state.func;
-    /* the lists of the workers whose bands rows py0..py1 touch, each once */
-    const int workers = bin->workers;
-    unsigned listed = 0;
-    for (int64_t k = py0 / FB_BAND_ROWS; k * FB_BAND_ROWS <= py1; k++) {
-        const int w = framebuffer_band_owner(k, workers);
-        if (listed & (1u << w))
-            continue;
-        listed |= 1u << w;
-        bin->list[(size_t)w * TRI_BIN_CAPACITY + (size_t)bin->listed[w]++] = (uint32_t)index;
-        if (listed == (1u << workers) - 1u)
-            break;
+    for (int k = b0; k <= b1; k++) {
+        const uint32_t e = (uint32_t)bin->entries++;
+        bin->entry[e].tri = index;
+        bin->entry[e].next = TRI_BIN_NONE;
+        if (bin->head[k] == TRI_BIN_NONE)
+            bin->head[k] = e;
+        else
+            bin->entry[bin->tail[k]].next = e;
+        bin->tail[k] = e;
     }
     if (!fb->draws_pending) {
         fb->draws_pending = true;
         fb->flush_draws = tri_bin_flush;
         fb->draws_owner = bin;
-    }
-    if (bin->streaming) {
-        if (bin->count % TRI_BIN_PUBLISH == 0)
-            tri_bin_publish(bin, false);
-    } else if (bin->count == TRI_BIN_STREAM_MIN) {
-        tri_bin_start(bin);
     }
     return true;
 }
