@@ -158,7 +158,7 @@ void raster_pool_destroy(struct raster_pool *pool)
     free(pool);
 }
 
-void raster_pool_run(struct raster_pool *pool, raster_job_fn fn, void *arg, struct span *caller_span)
+void raster_pool_start(struct raster_pool *pool, raster_job_fn fn, void *arg)
 {
     pthread_mutex_lock(&pool->lock);
     pool->fn = fn;
@@ -167,9 +167,10 @@ void raster_pool_run(struct raster_pool *pool, raster_job_fn fn, void *arg, stru
     atomic_fetch_add_explicit(&pool->generation, 1u, memory_order_release);
     pthread_cond_broadcast(&pool->wake);
     pthread_mutex_unlock(&pool->lock);
+}
 
-    fn(arg, 0, pool->size, caller_span);
-
+void raster_pool_wait(struct raster_pool *pool)
+{
     const int others = pool->size - 1;
     for (int i = 0; i < SPIN_ITERATIONS; i++) {
         if (atomic_load_explicit(&pool->finished, memory_order_acquire) == others)
@@ -180,6 +181,13 @@ void raster_pool_run(struct raster_pool *pool, raster_job_fn fn, void *arg, stru
     while (atomic_load_explicit(&pool->finished, memory_order_acquire) != others)
         pthread_cond_wait(&pool->done, &pool->lock);
     pthread_mutex_unlock(&pool->lock);
+}
+
+void raster_pool_run(struct raster_pool *pool, raster_job_fn fn, void *arg, struct span *caller_span)
+{
+    raster_pool_start(pool, fn, arg);
+    fn(arg, 0, pool->size, caller_span);
+    raster_pool_wait(pool);
 }
 
 int raster_pool_size(const struct raster_pool *pool)

@@ -28,6 +28,11 @@ void raster_pool_destroy(struct raster_pool *pool);
 /* Run fn on every worker, the calling thread as worker 0 with `caller_span`; returns when all are done. */
 void raster_pool_run(struct raster_pool *pool, raster_job_fn fn, void *arg, struct span *caller_span);
 
+/* The same in two steps: start fn on workers 1..n-1 and return at once (the caller does worker 0's
+ * share in between, if it has one), then wait until they are done.  No other job starts in between. */
+void raster_pool_start(struct raster_pool *pool, raster_job_fn fn, void *arg);
+void raster_pool_wait(struct raster_pool *pool);
+
 /* Workers, the caller included (fewer than asked for when threads could not be started). */
 int raster_pool_size(const struct raster_pool *pool);
 

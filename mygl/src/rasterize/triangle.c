@@ -24,10 +24,14 @@
 #include "config.h"
 
 #include <math.h>
+#include <pthread.h>
 #include <stdatomic.h>
 #include <stdlib.h>
 #if defined(__SSE2__)
 #include <emmintrin.h>
+#define CPU_RELAX() _mm_pause()
+#else
+#define CPU_RELAX() ((void)0)
 #endif
 #include <stdint.h>
 #include <string.h>
@@ -373,16 +377,22 @@ static bool is_front(const struct gl_context *ctx, bool ccw)
 
 
 /* The covered runs of rows y0..y1 of g, in batches of at most TRI_RUN_BATCH rows, to fn(data, runs, n). */
-static void tri_runs(const struct tri_geometry *g, int64_t y0, int64_t y1,
-                     void (*fn)(void *data, const struct span_run *runs, int n), void *data)
+static void tri_edge_runs(const struct edge edges[3], int64_t px0, int64_t px1, int64_t y0, int64_t y1,
+                          void (*fn)(void *data, const struct span_run *runs, int n), void *data)
 {
     struct span_run runs[TRI_RUN_BATCH];
     for (int64_t b = y0; b <= y1; b += TRI_RUN_BATCH) {
         const int64_t e = min64(y1, b + TRI_RUN_BATCH - 1);
-        const int n = stepped_runs(g->e, g->px0, g->px1, b, e, runs);
+        const int n = stepped_runs(edges, px0, px1, b, e, runs);
         if (n)
             fn(data, runs, n);
     }
+}
+
+static void tri_runs(const struct tri_geometry *g, int64_t y0, int64_t y1,
+                     void (*fn)(void *data, const struct span_run *runs, int n), void *data)
+{
+    tri_edge_runs(g->e, g->px0, g->px1, y0, y1, fn, data);
 }
 
 /* Snap the vertices and compute the signed fixed-point area; false if a position is out of range. */
@@ -560,25 +570,33 @@ static struct raster_pool *tri_pool(struct gl_context *ctx, int64_t width, int64
 
 /* Bins.  With more than one rasterizer thread, a direct-path triangle that is not split on its own
  * (tri_splits) is only snapped and culled here: its positions and colours go to the context's bin, and
- * the rest of its setup and its drawing wait until anything needs the buffers (framebuffer_sync_draws:
- * framebuffer_resolve, glClear, present, framebuffer_free) or the bin is full.
+ * the rest of its setup and its drawing are done by the pool's threads.
  *
  * The bin keeps, for each band of rows (FB_BAND_ROWS), the list of its triangles that touch the band,
- * in submission order.  The pool's threads take bands one at a time from a shared counter and draw
- * each band's list, only the rows of that band: each row sees the writes of drawing the triangles one
- * by one, in their order, whatever the thread count and whichever thread takes the band.  A triangle
- * across several bands is set up once for each, with the same arithmetic.  Taking bands as they come
- * keeps every thread busy even when one of them runs slowly (a busy host).  A bin of fewer than
- * TRI_BIN_PARALLEL_MIN triangles is drawn on the calling thread alone: waking the workers costs tens of
- * microseconds. */
+ * in submission order.  Drawing takes two steps:
+ *   1. setup (tri_bin_prepare: edges, box, planes), triangle by triangle in any order.  Once the bin
+ *      holds TRI_BIN_STREAM_MIN triangles the workers start on it (tri_bin_job), taking chunks of the
+ *      triangles published so far while this thread goes on transforming, lighting and binning;
+ *   2. when anything needs the buffers (framebuffer_sync_draws: framebuffer_resolve, glClear, present,
+ *      framebuffer_free) or the bin is full, this thread joins them: the setups left are shared out,
+ *      then the threads take bands one at a time from a shared counter and draw each band's list, only
+ *      the rows of that band.
+ * Each row thus sees the writes of drawing the triangles one by one, in their order, whatever the
+ * thread count and whichever thread takes the band.  Taking work as it comes keeps every thread busy
+ * even when one of them runs slowly (a busy host).  A bin that never reached TRI_BIN_STREAM_MIN is
+ * drawn here alone: waking the workers costs tens of microseconds. */
 enum {
     TRI_BIN_CAPACITY = 16384,
     TRI_BIN_ENTRIES = 4 * TRI_BIN_CAPACITY,                         /* (triangle, band) pairs */
     TRI_BIN_MAX_BANDS = (MYGL_MAX_VIEWPORT_DIM + FB_BAND_ROWS - 1) / FB_BAND_ROWS,
-    TRI_BIN_PARALLEL_MIN = 1024,
+    TRI_BIN_STREAM_MIN = 1024,
+    TRI_BIN_PUBLISH = 32,        /* triangles between two publications to the workers */
+    TRI_BIN_CHUNK = 32,          /* triangles a thread sets up at a time */
+    TRI_BIN_SPIN = 4000,         /* polls before a waiting worker sleeps */
 };
 #define TRI_BIN_NONE UINT32_MAX
 
+/* What this thread keeps of a triangle. */
 struct tri_binned {
     int32_t X[3], Y[3];          /* snapped positions, submission order (|X|, |Y| < 2^30: snap) */
     float win[3][4];
@@ -589,6 +607,14 @@ struct tri_binned {
     unsigned char func;
 };
 
+/* Its setup. */
+struct tri_prepared {
+    struct edge e[3];
+    int32_t px0, px1, py0, py1;
+    bool visible;                /* false: no pixel of the buffer (tri_finish) */
+    struct span_direct dk;
+};
+
 struct tri_bin_entry {
     uint32_t tri;                /* index in t */
     uint32_t next;               /* the band's next entry, TRI_BIN_NONE at its end */
@@ -597,15 +623,25 @@ struct tri_bin_entry {
 struct tri_bin {
     struct gl_context *ctx;
     int count, entries;
+    bool streaming;              /* the workers are running tri_bin_job */
     const struct fb_band_job *then;   /* what a thread does for a band once it has drawn it */
     uint32_t head[TRI_BIN_MAX_BANDS], tail[TRI_BIN_MAX_BANDS];   /* each band's first and last entry */
     struct tri_bin_entry entry[TRI_BIN_ENTRIES];
-    _Alignas(64) atomic_int next_band;   /* the next band for a thread to take */
+    /* shared with the workers, each on a line of its own */
+    _Alignas(64) atomic_int published;   /* triangles the workers may set up */
+    _Alignas(64) atomic_bool closed;     /* published is final: set up what is left, then draw */
+    _Alignas(64) atomic_int claimed;     /* triangles taken for setup */
+    _Alignas(64) atomic_int prepared;    /* triangles set up */
+    _Alignas(64) atomic_int next_band;   /* the next band for a thread to draw */
+    _Alignas(64) atomic_int asleep;      /* workers waiting on `more` */
+    pthread_mutex_t lock;
+    pthread_cond_t more;
     _Alignas(64) struct tri_binned t[TRI_BIN_CAPACITY];
+    struct tri_prepared p[TRI_BIN_CAPACITY];
 };
 
-/* Set up one binned triangle and draw its rows in band `band` (all its rows when band < 0). */
-static void tri_bin_draw(struct framebuffer *fb, const struct tri_binned *q, int band)
+/* The setup of a binned triangle: what raster_triangle does for one on the direct path. */
+static void tri_bin_prepare(const struct framebuffer *fb, const struct tri_binned *q, struct tri_prepared *p)
 {
     struct tri_geometry g;
     for (int i = 0; i < 3; i++) {
@@ -615,46 +651,121 @@ static void tri_bin_draw(struct framebuffer *fb, const struct tri_binned *q, int
         g.win[i] = q->win[i];
         g.col[i] = q->constant ? q->col[0] : q->col[i];
     }
-    if (!tri_finish(&g, q->negative ? -1 : 1, q->first_provoking, fb->width, fb->height))
+    p->visible = tri_finish(&g, q->negative ? -1 : 1, q->first_provoking, fb->width, fb->height);
+    if (!p->visible)
         return;
+    memcpy(p->e, g.e, sizeof(p->e));
+    p->px0 = (int32_t)g.px0;
+    p->px1 = (int32_t)g.px1;
+    p->py0 = (int32_t)g.py0;
+    p->py1 = (int32_t)g.py1;
     struct plane z, w;
     plane_setup(&z, &g.basis, g.win[0][2], g.win[1][2], g.win[2][2]);
     plane_setup(&w, &g.basis, g.win[0][3], g.win[1][3], g.win[2][3]);
-    struct span_direct dk;
-    dk.z = span_plane_of(&z);
-    dk.w = span_plane_of(&w);
-    tri_direct_colors(&dk, &g, q->constant, q->col[0]);
-    dk.offset = false;   /* polygon offset is never binned */
-    dk.off = 0.0f;
-    dk.depth = q->depth;
-    dk.z16 = q->z16;
-    dk.zwrite = q->zwrite;
-    dk.func = q->func;
-    struct tri_direct d = { fb, &dk, g.px1 - g.px0 + 1 };
-    if (band < 0)
-        tri_runs(&g, g.py0, g.py1, tri_direct_runs, &d);
-    else
-        tri_runs(&g, max64(g.py0, (int64_t)band * FB_BAND_ROWS),
-                 min64(g.py1, (int64_t)band * FB_BAND_ROWS + FB_BAND_ROWS - 1), tri_direct_runs, &d);
+    struct span_direct *dk = &p->dk;
+    dk->z = span_plane_of(&z);
+    dk->w = span_plane_of(&w);
+    tri_direct_colors(dk, &g, q->constant, q->col[0]);
+    dk->offset = false;   /* polygon offset is never binned */
+    dk->off = 0.0f;
+    dk->depth = q->depth;
+    dk->z16 = q->z16;
+    dk->zwrite = q->zwrite;
+    dk->func = q->func;
 }
 
-/* A pool thread: bands until there are none left. */
-static void tri_bin_worker(void *arg, int worker, int workers, struct span *sp)
+/* Rows y0..y1 of a set-up triangle. */
+static void tri_prepared_rows(struct framebuffer *fb, const struct tri_prepared *p, int64_t y0, int64_t y1)
 {
-    (void)worker;
+    if (!p->visible)
+        return;
+    y0 = max64(y0, p->py0);
+    y1 = min64(y1, p->py1);
+    if (y0 > y1)
+        return;
+    struct tri_direct d = { fb, &p->dk, (int64_t)p->px1 - p->px0 + 1 };
+    tri_edge_runs(p->e, p->px0, p->px1, y0, y1, tri_direct_runs, &d);
+}
+
+/* Set up triangles in chunks while there are published ones left; false when there were none. */
+static bool tri_bin_prepare_some(struct tri_bin *bin, const struct framebuffer *fb)
+{
+    bool any = false;
+    for (;;) {
+        const int n = atomic_load_explicit(&bin->published, memory_order_acquire);
+        int c = atomic_load_explicit(&bin->claimed, memory_order_relaxed);
+        if (c >= n)
+            return any;
+        const int e = c + TRI_BIN_CHUNK < n ? c + TRI_BIN_CHUNK : n;
+        if (!atomic_compare_exchange_weak_explicit(&bin->claimed, &c, e, memory_order_relaxed, memory_order_relaxed))
+            continue;
+        for (int i = c; i < e; i++)
+            tri_bin_prepare(fb, &bin->t[i], &bin->p[i]);
+        atomic_fetch_add_explicit(&bin->prepared, e - c, memory_order_release);
+        any = true;
+    }
+}
+
+/* Every thread's part, this one's from tri_bin_flush: setups until the bin is closed and all are done,
+ * then bands until there are none left. */
+static void tri_bin_job(void *arg, int worker, int workers, struct span *sp)
+{
     (void)workers;
     (void)sp;
     struct tri_bin *bin = arg;
     struct framebuffer *fb = &bin->ctx->fb;
+    for (;;) {
+        const bool closed = atomic_load_explicit(&bin->closed, memory_order_acquire);
+        if (tri_bin_prepare_some(bin, fb) || !closed) {
+            if (closed || worker == 0)
+                continue;
+            /* wait for more: spin, then sleep (announced before the last look, as tri_bin_publish
+             * publishes before it looks) */
+            const int seen = atomic_load_explicit(&bin->published, memory_order_acquire);
+            int spins = 0;
+            while (atomic_load_explicit(&bin->published, memory_order_acquire) == seen &&
+                   !atomic_load_explicit(&bin->closed, memory_order_acquire) && ++spins < TRI_BIN_SPIN)
+                CPU_RELAX();
+            if (spins == TRI_BIN_SPIN) {
+                pthread_mutex_lock(&bin->lock);
+                atomic_fetch_add(&bin->asleep, 1);
+                while (atomic_load(&bin->published) == seen && !atomic_load(&bin->closed))
+                    pthread_cond_wait(&bin->more, &bin->lock);
+                atomic_fetch_sub(&bin->asleep, 1);
+                pthread_mutex_unlock(&bin->lock);
+            }
+            continue;
+        }
+        break;
+    }
+    /* every setup done (the others finish theirs) */
+    const int count = atomic_load_explicit(&bin->published, memory_order_acquire);
+    while (atomic_load_explicit(&bin->prepared, memory_order_acquire) != count)
+        CPU_RELAX();
     const int bands = (fb->height + FB_BAND_ROWS - 1) / FB_BAND_ROWS;
     for (;;) {
         const int band = atomic_fetch_add_explicit(&bin->next_band, 1, memory_order_relaxed);
         if (band >= bands)
             return;
+        const int64_t y0 = (int64_t)band * FB_BAND_ROWS, y1 = y0 + FB_BAND_ROWS - 1;
         for (uint32_t e = bin->head[band]; e != TRI_BIN_NONE; e = bin->entry[e].next)
-            tri_bin_draw(fb, &bin->t[bin->entry[e].tri], band);
+            tri_prepared_rows(fb, &bin->p[bin->entry[e].tri], y0, y1);
         if (bin->then)
             bin->then->band(bin->then->arg, band);
+    }
+}
+
+/* Make the triangles so far visible to the workers (and close the bin when `close`), waking any that
+ * sleep.  The lists and `then` are read only after the close. */
+static void tri_bin_publish(struct tri_bin *bin, bool close)
+{
+    atomic_store(&bin->published, bin->count);
+    if (close)
+        atomic_store(&bin->closed, true);
+    if (atomic_load(&bin->asleep)) {
+        pthread_mutex_lock(&bin->lock);
+        pthread_cond_broadcast(&bin->more);
+        pthread_mutex_unlock(&bin->lock);
     }
 }
 
@@ -662,8 +773,15 @@ static void tri_bin_empty(struct tri_bin *bin)
 {
     bin->count = 0;
     bin->entries = 0;
+    bin->streaming = false;
+    bin->then = NULL;
     for (int k = 0; k < TRI_BIN_MAX_BANDS; k++)
         bin->head[k] = TRI_BIN_NONE;
+    atomic_store_explicit(&bin->published, 0, memory_order_relaxed);
+    atomic_store_explicit(&bin->closed, false, memory_order_relaxed);
+    atomic_store_explicit(&bin->claimed, 0, memory_order_relaxed);
+    atomic_store_explicit(&bin->prepared, 0, memory_order_relaxed);
+    atomic_store_explicit(&bin->next_band, 0, memory_order_relaxed);
 }
 
 /* framebuffer_sync_draws' flush_draws: draw the bin and empty it.  When the pool drew it, `then` (if
@@ -673,18 +791,21 @@ static bool tri_bin_flush(void *owner, const struct fb_band_job *then)
     struct tri_bin *bin = owner;
     struct gl_context *ctx = bin->ctx;
     ctx->fb.draws_pending = false;
-    struct raster_pool *pool = bin->count >= TRI_BIN_PARALLEL_MIN ? tri_pool_get(ctx) : NULL;
-    if (pool) {
+    const bool banded = bin->streaming;
+    if (banded) {
         bin->then = then;
-        atomic_store_explicit(&bin->next_band, 0, memory_order_relaxed);
-        raster_pool_run(pool, tri_bin_worker, bin, ctx->span);
-        bin->then = NULL;
+        tri_bin_publish(bin, true);
+        tri_bin_job(bin, 0, 0, ctx->span);
+        raster_pool_wait(ctx->raster_pool);
     } else {
-        for (int i = 0; i < bin->count; i++)
-            tri_bin_draw(&ctx->fb, &bin->t[i], -1);
+        for (int i = 0; i < bin->count; i++) {
+            struct tri_prepared p;
+            tri_bin_prepare(&ctx->fb, &bin->t[i], &p);
+            tri_prepared_rows(&ctx->fb, &p, 0, ctx->fb.height - 1);
+        }
     }
     tri_bin_empty(bin);
-    return pool && then;
+    return banded && then;
 }
 
 static struct tri_bin *tri_bin_get(struct gl_context *ctx)
@@ -694,8 +815,14 @@ static struct tri_bin *tri_bin_get(struct gl_context *ctx)
         if (!bin)
             return NULL;
         bin->ctx = ctx;
-        bin->then = NULL;
+        atomic_init(&bin->published, 0);
+        atomic_init(&bin->closed, false);
+        atomic_init(&bin->claimed, 0);
+        atomic_init(&bin->prepared, 0);
         atomic_init(&bin->next_band, 0);
+        atomic_init(&bin->asleep, 0);
+        pthread_mutex_init(&bin->lock, NULL);
+        pthread_cond_init(&bin->more, NULL);
         tri_bin_empty(bin);
         ctx->tri_bin = bin;
     }
@@ -704,7 +831,12 @@ static struct tri_bin *tri_bin_get(struct gl_context *ctx)
 
 void raster_triangle_bin_free(struct gl_context *ctx)
 {
-    free(ctx->tri_bin);
+    struct tri_bin *bin = ctx->tri_bin;
+    if (!bin)
+        return;
+    pthread_cond_destroy(&bin->more);
+    pthread_mutex_destroy(&bin->lock);
+    free(bin);
     ctx->tri_bin = NULL;
 }
 
@@ -765,6 +897,17 @@ static bool tri_bin_add(struct gl_context *ctx, const struct tri_geometry *g, in
         fb->draws_pending = true;
         fb->flush_draws = tri_bin_flush;
         fb->draws_owner = bin;
+    }
+    if (bin->streaming) {
+        if (bin->count % TRI_BIN_PUBLISH == 0)
+            tri_bin_publish(bin, false);
+    } else if (bin->count == TRI_BIN_STREAM_MIN) {
+        struct raster_pool *pool = tri_pool_get(ctx);
+        if (pool) {
+            bin->streaming = true;
+            tri_bin_publish(bin, false);
+            raster_pool_start(pool, tri_bin_job, bin);
+        }
     }
     return true;
 }
