@@ -588,8 +588,9 @@ static struct raster_pool *tri_pool(struct gl_context *ctx, int64_t width, int64
 enum {
     TRI_BIN_CAPACITY = 16384,
     TRI_BIN_ENTRIES = 4 * TRI_BIN_CAPACITY,                         /* (triangle, band) pairs */
+    TRI_BIN_RUNS = 8 * TRI_BIN_CAPACITY,                            /* covered runs kept by setup */
     TRI_BIN_MAX_BANDS = (MYGL_MAX_VIEWPORT_DIM + FB_BAND_ROWS - 1) / FB_BAND_ROWS,
-    TRI_BIN_STREAM_MIN = 1024,
+    TRI_BIN_STREAM_MIN = 256,
     TRI_BIN_PUBLISH = 32,        /* triangles between two publications to the workers */
     TRI_BIN_CHUNK = 32,          /* triangles a thread sets up at a time */
     TRI_BIN_SPIN = 4000,         /* polls before a waiting worker sleeps */
@@ -612,6 +613,8 @@ struct tri_prepared {
     struct edge e[3];
     int32_t px0, px1, py0, py1;
     bool visible;                /* false: no pixel of the buffer (tri_finish) */
+    uint32_t run0, nruns;        /* its covered runs, bin->runs[run0 ...], ascending y (TRI_BIN_NONE:
+                                  * none kept, found when drawing) */
     struct span_direct dk;
 };
 
@@ -623,6 +626,7 @@ struct tri_bin_entry {
 struct tri_bin {
     struct gl_context *ctx;
     int count, entries;
+    int bands;                   /* head[0..bands - 1] may be in use */
     bool streaming;              /* the workers are running tri_bin_job */
     const struct fb_band_job *then;   /* what a thread does for a band once it has drawn it */
     uint32_t head[TRI_BIN_MAX_BANDS], tail[TRI_BIN_MAX_BANDS];   /* each band's first and last entry */
@@ -632,12 +636,14 @@ struct tri_bin {
     _Alignas(64) atomic_bool closed;     /* published is final: set up what is left, then draw */
     _Alignas(64) atomic_int claimed;     /* triangles taken for setup */
     _Alignas(64) atomic_int prepared;    /* triangles set up */
-    _Alignas(64) atomic_int next_band;   /* the next band for a thread to draw */
+    _Alignas(64) atomic_int runs_used;   /* of runs */
+    _Alignas(64) atomic_bool taken[TRI_BIN_MAX_BANDS];   /* bands a thread has started drawing */
     _Alignas(64) atomic_int asleep;      /* workers waiting on `more` */
     pthread_mutex_t lock;
     pthread_cond_t more;
     _Alignas(64) struct tri_binned t[TRI_BIN_CAPACITY];
     struct tri_prepared p[TRI_BIN_CAPACITY];
+    struct span_run runs[TRI_BIN_RUNS];
 };
 
 /* The setup of a binned triangle: what raster_triangle does for one on the direct path. */
@@ -687,6 +693,53 @@ static void tri_prepared_rows(struct framebuffer *fb, const struct tri_prepared 
     tri_edge_runs(p->e, p->px0, p->px1, y0, y1, tri_direct_runs, &d);
 }
 
+/* The covered runs of set-up triangles first..last - 1, kept in bin->runs when there is room. */
+static void tri_bin_keep_runs(struct tri_bin *bin, int first, int last)
+{
+    int64_t need = 0;
+    for (int i = first; i < last; i++)
+        if (bin->p[i].visible)
+            need += (int64_t)bin->p[i].py1 - bin->p[i].py0 + 1;
+    const int r0 = atomic_fetch_add_explicit(&bin->runs_used, (int)need, memory_order_relaxed);
+    const bool room = r0 + need <= TRI_BIN_RUNS;
+    uint32_t at = (uint32_t)r0;
+    for (int i = first; i < last; i++) {
+        struct tri_prepared *p = &bin->p[i];
+        p->run0 = TRI_BIN_NONE;
+        if (!p->visible || !room)
+            continue;
+        p->run0 = at;
+        int n = 0;
+        for (int64_t b = p->py0; b <= p->py1; b += TRI_RUN_BATCH)
+            n += stepped_runs(p->e, p->px0, p->px1, b, min64(p->py1, b + TRI_RUN_BATCH - 1), bin->runs + at + n);
+        p->nruns = (uint32_t)n;
+        at += (uint32_t)(p->py1 - p->py0 + 1);
+    }
+}
+
+/* Rows y0..y1 of set-up triangle p, from its kept runs if it has them. */
+static void tri_bin_rows(struct tri_bin *bin, struct framebuffer *fb, const struct tri_prepared *p, int64_t y0, int64_t y1)
+{
+    if (!p->visible)
+        return;
+    if (p->run0 == TRI_BIN_NONE) {
+        tri_prepared_rows(fb, p, y0, y1);
+        return;
+    }
+    const struct span_run *r = bin->runs + p->run0;
+    const int n = (int)p->nruns;
+    int i = 0;
+    while (i < n && r[i].y < y0)
+        i++;
+    int j = i;
+    while (j < n && r[j].y <= y1)
+        j++;
+    if (j > i) {
+        struct tri_direct d = { fb, &p->dk, (int64_t)p->px1 - p->px0 + 1 };
+        tri_direct_runs(&d, r + i, j - i);
+    }
+}
+
 /* Set up triangles in chunks while there are published ones left; false when there were none. */
 static bool tri_bin_prepare_some(struct tri_bin *bin, const struct framebuffer *fb)
 {
@@ -701,16 +754,29 @@ static bool tri_bin_prepare_some(struct tri_bin *bin, const struct framebuffer *
             continue;
         for (int i = c; i < e; i++)
             tri_bin_prepare(fb, &bin->t[i], &bin->p[i]);
+        tri_bin_keep_runs(bin, c, e);
         atomic_fetch_add_explicit(&bin->prepared, e - c, memory_order_release);
         any = true;
     }
+}
+
+/* Draw band `band` unless a thread has taken it, then do `then` for it. */
+static void tri_bin_band(struct tri_bin *bin, struct framebuffer *fb, int band)
+{
+    if (atomic_load_explicit(&bin->taken[band], memory_order_relaxed) ||
+        atomic_exchange_explicit(&bin->taken[band], true, memory_order_relaxed))
+        return;
+    const int64_t y0 = (int64_t)band * FB_BAND_ROWS, y1 = y0 + FB_BAND_ROWS - 1;
+    for (uint32_t e = bin->head[band]; e != TRI_BIN_NONE; e = bin->entry[e].next)
+        tri_bin_rows(bin, fb, &bin->p[bin->entry[e].tri], y0, y1);
+    if (bin->then)
+        bin->then->band(bin->then->arg, band);
 }
 
 /* Every thread's part, this one's from tri_bin_flush: setups until the bin is closed and all are done,
  * then bands until there are none left. */
 static void tri_bin_job(void *arg, int worker, int workers, struct span *sp)
 {
-    (void)workers;
     (void)sp;
     struct tri_bin *bin = arg;
     struct framebuffer *fb = &bin->ctx->fb;
@@ -742,17 +808,13 @@ static void tri_bin_job(void *arg, int worker, int workers, struct span *sp)
     const int count = atomic_load_explicit(&bin->published, memory_order_acquire);
     while (atomic_load_explicit(&bin->prepared, memory_order_acquire) != count)
         CPU_RELAX();
+    /* its own bands first (band k is thread k % workers' by default: a band's lines then stay in one
+     * thread's cache from frame to frame), then, from the bottom up, any band no thread has taken */
     const int bands = (fb->height + FB_BAND_ROWS - 1) / FB_BAND_ROWS;
-    for (;;) {
-        const int band = atomic_fetch_add_explicit(&bin->next_band, 1, memory_order_relaxed);
-        if (band >= bands)
-            return;
-        const int64_t y0 = (int64_t)band * FB_BAND_ROWS, y1 = y0 + FB_BAND_ROWS - 1;
-        for (uint32_t e = bin->head[band]; e != TRI_BIN_NONE; e = bin->entry[e].next)
-            tri_prepared_rows(fb, &bin->p[bin->entry[e].tri], y0, y1);
-        if (bin->then)
-            bin->then->band(bin->then->arg, band);
-    }
+    for (int band = worker; band < bands; band += workers)
+        tri_bin_band(bin, fb, band);
+    for (int band = bands - 1; band >= 0; band--)
+        tri_bin_band(bin, fb, band);
 }
 
 /* Make the triangles so far visible to the workers (and close the bin when `close`), waking any that
@@ -771,17 +833,21 @@ static void tri_bin_publish(struct tri_bin *bin, bool close)
 
 static void tri_bin_empty(struct tri_bin *bin)
 {
+    for (int k = 0; k < bin->bands; k++)
+        bin->head[k] = TRI_BIN_NONE;
+    if (bin->streaming)   /* the threads took every band of the buffer (tri_bin_job) */
+        for (int k = 0; k * FB_BAND_ROWS < bin->ctx->fb.height; k++)
+            atomic_store_explicit(&bin->taken[k], false, memory_order_relaxed);
     bin->count = 0;
     bin->entries = 0;
+    bin->bands = 0;
     bin->streaming = false;
     bin->then = NULL;
-    for (int k = 0; k < TRI_BIN_MAX_BANDS; k++)
-        bin->head[k] = TRI_BIN_NONE;
     atomic_store_explicit(&bin->published, 0, memory_order_relaxed);
     atomic_store_explicit(&bin->closed, false, memory_order_relaxed);
     atomic_store_explicit(&bin->claimed, 0, memory_order_relaxed);
     atomic_store_explicit(&bin->prepared, 0, memory_order_relaxed);
-    atomic_store_explicit(&bin->next_band, 0, memory_order_relaxed);
+    atomic_store_explicit(&bin->runs_used, 0, memory_order_relaxed);
 }
 
 /* framebuffer_sync_draws' flush_draws: draw the bin and empty it.  When the pool drew it, `then` (if
@@ -795,7 +861,7 @@ static bool tri_bin_flush(void *owner, const struct fb_band_job *then)
     if (banded) {
         bin->then = then;
         tri_bin_publish(bin, true);
-        tri_bin_job(bin, 0, 0, ctx->span);
+        tri_bin_job(bin, 0, raster_pool_size(ctx->raster_pool), ctx->span);
         raster_pool_wait(ctx->raster_pool);
     } else {
         for (int i = 0; i < bin->count; i++) {
@@ -815,11 +881,15 @@ static struct tri_bin *tri_bin_get(struct gl_context *ctx)
         if (!bin)
             return NULL;
         bin->ctx = ctx;
+        bin->bands = TRI_BIN_MAX_BANDS;
+        bin->streaming = false;
         atomic_init(&bin->published, 0);
         atomic_init(&bin->closed, false);
         atomic_init(&bin->claimed, 0);
         atomic_init(&bin->prepared, 0);
-        atomic_init(&bin->next_band, 0);
+        atomic_init(&bin->runs_used, 0);
+        for (int k = 0; k < TRI_BIN_MAX_BANDS; k++)
+            atomic_init(&bin->taken[k], false);
         atomic_init(&bin->asleep, 0);
         pthread_mutex_init(&bin->lock, NULL);
         pthread_cond_init(&bin->more, NULL);
@@ -883,6 +953,8 @@ static bool tri_bin_add(struct gl_context *ctx, const struct tri_geometry *g, in
     q->z16 = state.z16;
     q->zwrite = state.zwrite;
     q->func = (unsigned char)state.func;
+    if (b1 >= bin->bands)
+        bin->bands = b1 + 1;
     for (int k = b0; k <= b1; k++) {
         const uint32_t e = (uint32_t)bin->entries++;
         bin->entry[e].tri = index;
