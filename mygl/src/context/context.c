@@ -2,7 +2,7 @@
 #include "context/context.h"
 #include "rasterize/span_kernels.h"
 #include "rasterize/raster_threads.h"
-#include "rasterize/triangle.h"
+#include "rasterize/triangle_bin.h"
 
 #include <stdlib.h>
 #include <string.h>

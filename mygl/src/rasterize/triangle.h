@@ -27,9 +27,6 @@ static inline float plane_eval(const struct plane *p, float x, float y)
 void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const struct vertex *v1,
                      const struct vertex *v2, const struct vertex *provoking);
 
-/* Free the context's bin of direct-path triangles (context destruction, after framebuffer_free drew it). */
-void raster_triangle_bin_free(struct gl_context *ctx);
-
 /* The pixels a triangle covers, without any GL state (no culling, offset, stipple or shading): for
  * the quads llvmpipe draws glDrawPixels/glCopyPixels with under glPixelZoom (pixel/pixel_zoom.c).
  * Vertex order as setup receives it, last vertex provoking.  planes[k] becomes the plane of

@@ -1,0 +1,102 @@
+/*
+ * triangle_setup.h — the parts of triangle setup (triangle.c) that the binned path (triangle_bin.c)
+ * shares: fixed-point edges, the bounding box, the attribute planes, the covered runs of rows and the
+ * direct kernel's set-up.  Internal to rasterize/.
+ */
+#ifndef MYGL_TRIANGLE_SETUP_H
+#define MYGL_TRIANGLE_SETUP_H
+
+#include "rasterize/span_kernels.h"
+#include "rasterize/triangle.h"
+
+#include <stdbool.h>
+#include <stdint.h>
+
+struct gl_context;
+struct framebuffer;
+struct vertex;
+struct raster_pool;
+
+struct edge {
+    int64_t c, dcdx, dcdy;   /* dcdx and dcdy already scaled by 256 */
+};
+
+static inline int64_t floor_div(int64_t a, int64_t b)   /* b > 0 */
+{
+    int64_t q = a / b;
+    if ((a % b != 0) && (a < 0))
+        q--;
+    return q;
+}
+
+static inline int64_t max64(int64_t a, int64_t b) { return a > b ? a : b; }
+static inline int64_t min64(int64_t a, int64_t b) { return a < b ? a : b; }
+
+/* Runs are produced in batches of at most TRI_RUN_BATCH rows. */
+enum { TRI_RUN_BATCH = 64 };
+
+/* The shared part of every attribute plane of one triangle (lp_state_setup.c's arithmetic). */
+struct plane_basis {
+    float x0, y0;
+    float dx01o, dy01o, dx20o, dy20o;
+};
+
+static inline void plane_setup(struct plane *p, const struct plane_basis *b, float a0, float a1, float a2)
+{
+    const float da01 = a0 - a1;
+    const float da20 = a2 - a0;
+    p->dadx = da01 * b->dy20o - da20 * b->dy01o;
+    p->dady = da20 * b->dx01o - da01 * b->dx20o;
+    p->a0 = a0 - (p->dadx * (b->x0 - 0.5f) + p->dady * (b->y0 - 0.5f));
+}
+
+static inline struct span_plane span_plane_of(const struct plane *p)
+{
+    const struct span_plane sp = { p->a0, p->dadx, p->dady };
+    return sp;
+}
+
+/* The state-free part of a triangle's setup: snapped positions, edges, bounding box and the plane
+ * basis, in the vertex order setup uses after making the area positive. */
+struct tri_geometry {
+    const struct vertex *v[3];     /* NULL for a binned triangle (tri_bin_draw) */
+    const float *win[3];           /* the vertices' window positions (x, y, z, 1/w) */
+    const float *col[3];           /* the direct path's primary colours (rgba) */
+    int64_t X[3], Y[3];
+    struct edge e[3];
+    int64_t px0, px1, py0, py1;
+    struct plane_basis basis;
+};
+
+/* The covered runs of rows y0..y1 (at most TRI_RUN_BATCH of them) inside the box px0..px1, into out;
+ * returns how many (rows with no covered pixel are left out). */
+int stepped_runs(const struct edge e[3], int64_t px0, int64_t px1, int64_t y0, int64_t y1, struct span_run *out);
+
+/* The covered runs of rows y0..y1, in batches of at most TRI_RUN_BATCH rows, to fn(data, runs, n). */
+void tri_edge_runs(const struct edge edges[3], int64_t px0, int64_t px1, int64_t y0, int64_t y1,
+                   void (*fn)(void *data, const struct span_run *runs, int n), void *data);
+
+/* Make the area positive (swapping two vertices as llvmpipe does), then the edges, the box clipped to
+ * the buffer and the plane basis; false if no pixel of the buffer can be covered. */
+bool tri_finish(struct tri_geometry *g, int64_t area, bool first_provoking, int fb_width, int fb_height);
+
+/* The direct kernel's colour planes from g->col, or the constant colour `value`. */
+void tri_direct_colors(struct span_direct *d, const struct tri_geometry *g, bool constant, const float *value);
+/* The direct kernel's depth state, from the context. */
+void tri_direct_depth(struct span_direct *d, const struct gl_context *ctx);
+
+struct tri_direct {
+    struct framebuffer *fb;
+    const struct span_direct *dk;
+    int64_t box_width;
+};
+
+/* tri_edge_runs' fn for the direct path: data is a struct tri_direct. */
+void tri_direct_runs(void *data, const struct span_run *runs, int n);
+
+/* Whether a triangle's box is worth a fork-join of its own (the pool splits its rows). */
+bool tri_splits(int64_t width, int64_t height);
+/* The context's rasterizer pool, started on first use (NULL if it cannot be). */
+struct raster_pool *tri_pool_get(struct gl_context *ctx);
+
+#endif
