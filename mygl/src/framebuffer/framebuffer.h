@@ -29,9 +29,11 @@ enum fb_color_type {
     FB_COLOR_B5G6R5,       /* OSMESA_RGB_565 with GL_UNSIGNED_SHORT_5_6_5 */
 };
 
-/* Work on the rows of one band (FB_BAND_ROWS), done by the thread that has just drawn the band. */
+/* Work on the rows of one band (FB_BAND_ROWS), done by the thread that has just drawn the band; each
+ * thread that did any then calls done (if not NULL) once. */
 struct fb_band_job {
     void (*band)(void *arg, int band);
+    void (*done)(void *arg);
     void *arg;
 };
 

@@ -169,7 +169,7 @@ static void present_band(void *arg, int band)
     const int first = fb->height - j->height;   /* the top framebuffer row that is presented */
     const int y0 = band * FB_BAND_ROWS < first ? first : band * FB_BAND_ROWS;
     const int y1 = band * FB_BAND_ROWS + FB_BAND_ROWS < fb->height ? band * FB_BAND_ROWS + FB_BAND_ROWS : fb->height;
-    for (int y = y0; y < y1; y++) {
+    for (int y = y1 - 1; y >= y0; y--) {   /* bottom up: top down made 640x480 gears 5 % slower */
         const int gl_row = fb->height - 1 - y;
         const uint8_t *src = fb->color + (size_t)y * fb->width * 4;
         const int dst_row = b->y_up ? gl_row : j->height - 1 - gl_row;
@@ -181,9 +181,17 @@ static void present_band(void *arg, int band)
         else
             write_row(dst, src, j->width, b->format, j->streaming);
     }
+}
+
+/* After a thread's last band. */
+static void present_done(void *arg)
+{
+    const struct present_job *j = arg;
 #if defined(__SSE2__)
     if (j->streaming)
         _mm_sfence();   /* the streaming stores are visible before glFinish returns */
+#else
+    (void)j;
 #endif
 }
 
@@ -215,10 +223,12 @@ void present_flush(struct gl_context *ctx)
         for (int i = 0; i < PRESENT_CLEAR_ROW; i++)
             job.clear_row[i] = fb->pending_color;
     /* With binned triangles to draw, the threads that draw them present their own rows. */
-    const struct fb_band_job then = { present_band, &job };
-    if (!framebuffer_sync_draws_then(fb, &then))
-        for (int band = 0; band * FB_BAND_ROWS < fb->height; band++)
+    const struct fb_band_job then = { present_band, present_done, &job };
+    if (!framebuffer_sync_draws_then(fb, &then)) {
+        for (int band = (fb->height - 1) / FB_BAND_ROWS; band >= 0; band--)
             present_band(&job, band);
+        present_done(&job);
+    }
     if (b->depth_copy)
         present_depth_copy(ctx);
 }

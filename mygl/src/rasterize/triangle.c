@@ -270,35 +270,6 @@ static inline void tri_varying_plane(struct plane *p, const struct plane_basis *
                 v[2]->vary[src] * v[2]->win[3]);
 }
 
-/* The direct kernel's colour planes, premultiplied by 1/w (the arithmetic of tri_varying_plane), or the
- * constant colour `value`. */
-void tri_direct_colors(struct span_direct *d, const struct tri_geometry *g, bool constant, const float *value)
-{
-    for (int c = 0; c < 4; c++) {
-        d->constant[c] = constant;
-        if (constant) {
-            const struct span_plane fixed = { value[c], 0.0f, 0.0f };   /* not read: keeps d defined */
-            d->value[c] = value[c];
-            d->c[c] = fixed;
-        } else {
-            struct plane p;
-            plane_setup(&p, &g->basis, g->col[0][c] * g->win[0][3], g->col[1][c] * g->win[1][3],
-                        g->col[2][c] * g->win[2][3]);
-            d->value[c] = 0.0f;
-            d->c[c] = span_plane_of(&p);
-        }
-    }
-}
-
-/* The direct kernel's depth state. */
-void tri_direct_depth(struct span_direct *d, const struct gl_context *ctx)
-{
-    d->depth = ctx->fragment.depth_test && ctx->fb.depth;
-    d->z16 = ctx->fb.depth_bits == 16;
-    d->zwrite = ctx->fragment.depth_mask;
-    d->func = ctx->fragment.depth_func - GL_NEVER;
-}
-
 /* The direct kernel's planes: z, 1/w (already in ts) and the four primary colour channels (g->col), the
  * same values the general setup gives those slots. */
 static void tri_direct_setup(const struct gl_context *ctx, struct tri_shader *ts, const struct tri_geometry *g,
@@ -321,18 +292,6 @@ static bool is_front(const struct gl_context *ctx, bool ccw)
 
 
 /* The covered runs of rows y0..y1 of g, in batches of at most TRI_RUN_BATCH rows, to fn(data, runs, n). */
-void tri_edge_runs(const struct edge edges[3], int64_t px0, int64_t px1, int64_t y0, int64_t y1,
-                          void (*fn)(void *data, const struct span_run *runs, int n), void *data)
-{
-    struct span_run runs[TRI_RUN_BATCH];
-    for (int64_t b = y0; b <= y1; b += TRI_RUN_BATCH) {
-        const int64_t e = min64(y1, b + TRI_RUN_BATCH - 1);
-        const int n = stepped_runs(edges, px0, px1, b, e, runs);
-        if (n)
-            fn(data, runs, n);
-    }
-}
-
 static void tri_runs(const struct tri_geometry *g, int64_t y0, int64_t y1,
                      void (*fn)(void *data, const struct span_run *runs, int n), void *data)
 {

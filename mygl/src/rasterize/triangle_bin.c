@@ -214,17 +214,18 @@ static bool tri_bin_prepare_some(struct tri_bin *bin, const struct framebuffer *
     }
 }
 
-/* Draw band `band` unless a thread has taken it, then do `then` for it. */
-static void tri_bin_band(struct tri_bin *bin, struct framebuffer *fb, int band)
+/* Draw band `band` unless a thread has taken it, then do `then` for it; whether this thread drew it. */
+static bool tri_bin_band(struct tri_bin *bin, struct framebuffer *fb, int band)
 {
     if (atomic_load_explicit(&bin->taken[band], memory_order_relaxed) ||
         atomic_exchange_explicit(&bin->taken[band], true, memory_order_relaxed))
-        return;
+        return false;
     const int64_t y0 = (int64_t)band * FB_BAND_ROWS, y1 = y0 + FB_BAND_ROWS - 1;
     for (uint32_t e = bin->head[band]; e != TRI_BIN_NONE; e = bin->entry[e].next)
         tri_bin_rows(bin, fb, &bin->p[bin->entry[e].tri], y0, y1);
     if (bin->then)
         bin->then->band(bin->then->arg, band);
+    return true;
 }
 
 /* Every thread's part, this one's from tri_bin_flush: setups until the bin is closed and all are done,
@@ -265,10 +266,13 @@ static void tri_bin_job(void *arg, int worker, int workers, struct span *sp)
     /* its own bands first (band k is thread k % workers' by default: a band's lines then stay in one
      * thread's cache from frame to frame), then, from the bottom up, any band no thread has taken */
     const int bands = (fb->height + FB_BAND_ROWS - 1) / FB_BAND_ROWS;
+    bool any = false;
     for (int band = worker; band < bands; band += workers)
-        tri_bin_band(bin, fb, band);
+        any |= tri_bin_band(bin, fb, band);
     for (int band = bands - 1; band >= 0; band--)
-        tri_bin_band(bin, fb, band);
+        any |= tri_bin_band(bin, fb, band);
+    if (any && bin->then && bin->then->done)
+        bin->then->done(bin->then->arg);
 }
 
 /* Make the triangles so far visible to the workers (and close the bin when `close`), waking any that

@@ -8,11 +8,11 @@
 
 #include "rasterize/span_kernels.h"
 #include "rasterize/triangle.h"
+#include "context/context.h"
 
 #include <stdbool.h>
 #include <stdint.h>
 
-struct gl_context;
 struct framebuffer;
 struct vertex;
 struct raster_pool;
@@ -73,17 +73,51 @@ struct tri_geometry {
 int stepped_runs(const struct edge e[3], int64_t px0, int64_t px1, int64_t y0, int64_t y1, struct span_run *out);
 
 /* The covered runs of rows y0..y1, in batches of at most TRI_RUN_BATCH rows, to fn(data, runs, n). */
-void tri_edge_runs(const struct edge edges[3], int64_t px0, int64_t px1, int64_t y0, int64_t y1,
-                   void (*fn)(void *data, const struct span_run *runs, int n), void *data);
+static inline __attribute__((always_inline)) void tri_edge_runs(const struct edge edges[3], int64_t px0, int64_t px1,
+                                                                int64_t y0, int64_t y1,
+                                 void (*fn)(void *data, const struct span_run *runs, int n), void *data)
+{
+    struct span_run runs[TRI_RUN_BATCH];
+    for (int64_t b = y0; b <= y1; b += TRI_RUN_BATCH) {
+        const int64_t e = min64(y1, b + TRI_RUN_BATCH - 1);
+        const int n = stepped_runs(edges, px0, px1, b, e, runs);
+        if (n)
+            fn(data, runs, n);
+    }
+}
 
 /* Make the area positive (swapping two vertices as llvmpipe does), then the edges, the box clipped to
  * the buffer and the plane basis; false if no pixel of the buffer can be covered. */
 bool tri_finish(struct tri_geometry *g, int64_t area, bool first_provoking, int fb_width, int fb_height);
 
-/* The direct kernel's colour planes from g->col, or the constant colour `value`. */
-void tri_direct_colors(struct span_direct *d, const struct tri_geometry *g, bool constant, const float *value);
-/* The direct kernel's depth state, from the context. */
-void tri_direct_depth(struct span_direct *d, const struct gl_context *ctx);
+/* The direct kernel's colour planes, premultiplied by 1/w (the arithmetic of tri_varying_plane), or the
+ * constant colour `value`. */
+static inline void tri_direct_colors(struct span_direct *d, const struct tri_geometry *g, bool constant, const float *value)
+{
+    for (int c = 0; c < 4; c++) {
+        d->constant[c] = constant;
+        if (constant) {
+            const struct span_plane fixed = { value[c], 0.0f, 0.0f };   /* not read: keeps d defined */
+            d->value[c] = value[c];
+            d->c[c] = fixed;
+        } else {
+            struct plane p;
+            plane_setup(&p, &g->basis, g->col[0][c] * g->win[0][3], g->col[1][c] * g->win[1][3],
+                        g->col[2][c] * g->win[2][3]);
+            d->value[c] = 0.0f;
+            d->c[c] = span_plane_of(&p);
+        }
+    }
+}
+
+/* The direct kernel's depth state. */
+static inline void tri_direct_depth(struct span_direct *d, const struct gl_context *ctx)
+{
+    d->depth = ctx->fragment.depth_test && ctx->fb.depth;
+    d->z16 = ctx->fb.depth_bits == 16;
+    d->zwrite = ctx->fragment.depth_mask;
+    d->func = ctx->fragment.depth_func - GL_NEVER;
+}
 
 struct tri_direct {
     struct framebuffer *fb;
