@@ -3,10 +3,12 @@
  * For each thread count the program creates a context (MYGL_NUM_THREADS is read at context creation),
  * draws large primitives through every per-fragment stage that a band split could disturb (depth and
  * stencil read-modify-write, blending, a mipmapped texture whose LOD reads the 2x2 quad across rows,
- * polygon stipple, smooth shading) and many small triangles (binned and drawn together), reads the colour, depth and stencil buffers and an occlusion-query
- * count, and compares them byte for byte with the one-thread run.  It also checks that the worker
- * threads really run (N - 1 more threads after the first large triangle) and that destroying
- * the context stops them.  Run under ThreadSanitizer too (scripts/run-tests.sh).
+ * polygon stipple, smooth shading) and many small triangles (binned and drawn together), reads the
+ * colour, depth and stencil buffers and an occlusion-query count, then presents a second frame of small
+ * triangles alone (the threads that draw the bands also copy them to the user's buffer), and compares it
+ * all byte for byte with the one-thread run.  It also checks that the worker threads really run (N - 1
+ * more threads after the first large triangle) and that destroying the context stops them.  Run under
+ * ThreadSanitizer too (scripts/run-tests.sh).
  */
 #define _POSIX_C_SOURCE 200809L
 #define GL_GLEXT_PROTOTYPES 1
@@ -65,8 +67,9 @@ static void small_triangles(void)
 {
     /* 2400 small overlapping smooth triangles on the direct path (three layers of 800), no depth test:
      * the last one drawn over a pixel wins.  With several threads they are binned (more than
-     * TRI_BIN_PARALLEL_MIN) and drawn together, each worker taking its bands of rows across all of them
-     * (triangle.c); a worker drawing rows that are not its own, or out of order, changes pixels. */
+     * TRI_BIN_STREAM_MIN) and set up and drawn by all the threads, each band of rows by one thread across
+     * all of them (rasterize/triangle_bin.c); a thread drawing rows of a band it did not take, or out of
+     * order, changes pixels. */
     unsigned seed = 12345u;
     glBegin(GL_TRIANGLES);
     for (int i = 0; i < 2400; i++) {
