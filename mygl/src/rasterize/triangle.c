@@ -21,6 +21,8 @@
 #include "rasterize/polygon_offset.h"
 #include "rasterize/span_kernels.h"
 #include "rasterize/raster_threads.h"
+#include "rasterize/triangle_bin.h"
+#include "rasterize/triangle_setup.h"
 
 #include <math.h>
 #if defined(__SSE2__)
@@ -28,10 +30,6 @@
 #endif
 #include <stdint.h>
 #include <string.h>
-
-struct edge {
-    int64_t c, dcdx, dcdy;   /* dcdx and dcdy already scaled by 256 */
-};
 
 /* Snap a window coordinate: (v - 0.5) * 256 rounded to nearest even (cvtps2dq). */
 static bool snap(float v, int64_t *out)
@@ -41,14 +39,6 @@ static bool snap(float v, int64_t *out)
         return false;
     *out = (int64_t)lrintf(t);
     return true;
-}
-
-static int64_t floor_div(int64_t a, int64_t b)   /* b > 0 */
-{
-    int64_t q = a / b;
-    if ((a % b != 0) && (a < 0))
-        q--;
-    return q;
 }
 
 /* One edge's bound on the covered pixels X of row Y, stepped exactly from row to row.  With
@@ -80,9 +70,6 @@ static inline void edge_bound_next(struct edge_bound *b)
     b->q -= carry;
     b->r -= b->d & carry;
 }
-
-static inline int64_t max64(int64_t a, int64_t b) { return a > b ? a : b; }
-static inline int64_t min64(int64_t a, int64_t b) { return a < b ? a : b; }
 
 /* The row loop of stepped_runs for nup upper and nlow lower bounds (constants at each call site, so
  * the bounds are locals the compiler keeps in registers; an unused one is not stepped). */
@@ -149,16 +136,13 @@ static int step_rows_sse2(const struct edge_bound *up, int nup, const struct edg
 }
 #endif
 
-/* Runs are produced in batches of at most TRI_RUN_BATCH rows. */
-enum { TRI_RUN_BATCH = 64 };
-
 /* The covered runs of rows y0..y1 (at most TRI_RUN_BATCH of them) inside the box px0..px1, into out;
  * returns their number.  The edge bounds are exact integers, so starting the stepping at any row gives
  * the runs that stepping there from the first row gives (batches and the rasterizer threads' bands
  * start at their own rows).  Of the three edges' dcdx, which sum to zero, at most two are positive and
  * at most two negative, and one is zero only when the other two have opposite signs: two upper bounds
  * and one lower, one upper and two lower, or one of each. */
-static int stepped_runs(const struct edge e[3], int64_t px0, int64_t px1, int64_t y0, int64_t y1,
+int stepped_runs(const struct edge e[3], int64_t px0, int64_t px1, int64_t y0, int64_t y1,
                         struct span_run *out)
 {
     for (int i = 0; i < 3; i++) {
@@ -193,21 +177,6 @@ static int stepped_runs(const struct edge e[3], int64_t px0, int64_t px1, int64_
     if (nlow == 2)
         return step_rows(up[0], up[0], low[0], low[1], 1, 2, px0, px1, y0, y1, out);
     return step_rows(up[0], up[0], low[0], low[0], 1, 1, px0, px1, y0, y1, out);
-}
-
-/* The shared part of every attribute plane of one triangle (lp_state_setup.c's arithmetic). */
-struct plane_basis {
-    float x0, y0;
-    float dx01o, dy01o, dx20o, dy20o;
-};
-
-static void plane_setup(struct plane *p, const struct plane_basis *b, float a0, float a1, float a2)
-{
-    const float da01 = a0 - a1;
-    const float da20 = a2 - a0;
-    p->dadx = da01 * b->dy20o - da20 * b->dy01o;
-    p->dady = da20 * b->dx01o - da01 * b->dx20o;
-    p->a0 = a0 - (p->dadx * (b->x0 - 0.5f) + p->dady * (b->y0 - 0.5f));
 }
 
 /* One triangle's planes, ready for its spans. */
@@ -287,12 +256,6 @@ static void shade_run(struct gl_context *ctx, struct span *sp, const struct tri_
     }
 }
 
-static struct span_plane span_plane_of(const struct plane *p)
-{
-    const struct span_plane sp = { p->a0, p->dadx, p->dady };
-    return sp;
-}
-
 /* Flat colours, and varyings that are a uniform for the draw (draw.h), are constant. */
 static inline bool tri_varying_constant(const struct gl_context *ctx, bool flat, int group)
 {
@@ -307,36 +270,18 @@ static inline void tri_varying_plane(struct plane *p, const struct plane_basis *
                 v[2]->vary[src] * v[2]->win[3]);
 }
 
-/* The direct kernel's planes: z, 1/w (already in ts) and the four primary colour channels, the same
- * values the general setup gives those slots. */
-static void tri_direct_setup(const struct gl_context *ctx, struct tri_shader *ts, const struct vertex *const *v,
-                             const struct plane_basis *basis, const struct vertex *provoking, int color_offset,
-                             bool flat)
+/* The direct kernel's planes: z, 1/w (already in ts) and the four primary colour channels (g->col), the
+ * same values the general setup gives those slots. */
+static void tri_direct_setup(const struct gl_context *ctx, struct tri_shader *ts, const struct tri_geometry *g,
+                             const float *provoking_color, bool constant)
 {
     struct span_direct *d = &ts->dk;
     d->z = span_plane_of(&ts->z);
     d->w = span_plane_of(&ts->w);
-    const bool constant = tri_varying_constant(ctx, flat, 0);
-    for (int c = 0; c < 4; c++) {
-        const int src = VARY_COLOR0 + c + color_offset;
-        d->constant[c] = constant;
-        if (constant) {
-            const struct span_plane fixed = { provoking->vary[src], 0.0f, 0.0f };   /* not read: keeps d defined */
-            d->value[c] = provoking->vary[src];
-            d->c[c] = fixed;
-        } else {
-            struct plane p;
-            tri_varying_plane(&p, basis, v, src);
-            d->value[c] = 0.0f;
-            d->c[c] = span_plane_of(&p);
-        }
-    }
+    tri_direct_colors(d, g, constant, provoking_color);
     d->offset = ts->offset;
     d->off = ts->offset ? ts->off : 0.0f;
-    d->depth = ctx->fragment.depth_test && ctx->fb.depth;
-    d->z16 = ctx->fb.depth_bits == 16;
-    d->zwrite = ctx->fragment.depth_mask;
-    d->func = ctx->fragment.depth_func - GL_NEVER;
+    tri_direct_depth(d, ctx);
 }
 
 static bool is_front(const struct gl_context *ctx, bool ccw)
@@ -344,35 +289,20 @@ static bool is_front(const struct gl_context *ctx, bool ccw)
     return (ctx->polygon.front_face == GL_CCW) == ccw;
 }
 
-/* The state-free part of a triangle's setup: snapped positions, edges, bounding box and the plane
- * basis, in the vertex order setup uses after making the area positive. */
-struct tri_geometry {
-    const struct vertex *v[3];
-    int64_t X[3], Y[3];
-    struct edge e[3];
-    int64_t px0, px1, py0, py1;
-    struct plane_basis basis;
-};
 
 
 /* The covered runs of rows y0..y1 of g, in batches of at most TRI_RUN_BATCH rows, to fn(data, runs, n). */
 static void tri_runs(const struct tri_geometry *g, int64_t y0, int64_t y1,
                      void (*fn)(void *data, const struct span_run *runs, int n), void *data)
 {
-    struct span_run runs[TRI_RUN_BATCH];
-    for (int64_t b = y0; b <= y1; b += TRI_RUN_BATCH) {
-        const int64_t e = min64(y1, b + TRI_RUN_BATCH - 1);
-        const int n = stepped_runs(g->e, g->px0, g->px1, b, e, runs);
-        if (n)
-            fn(data, runs, n);
-    }
+    tri_edge_runs(g->e, g->px0, g->px1, y0, y1, fn, data);
 }
 
 /* Snap the vertices and compute the signed fixed-point area; false if a position is out of range. */
 static bool tri_snap(struct tri_geometry *g, int64_t *area)
 {
     for (int i = 0; i < 3; i++)
-        if (!snap(g->v[i]->win[0], &g->X[i]) || !snap(g->v[i]->win[1], &g->Y[i]))
+        if (!snap(g->win[i][0], &g->X[i]) || !snap(g->win[i][1], &g->Y[i]))
             return false;
     const int64_t *X = g->X, *Y = g->Y;
     *area = (X[0] - X[1]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[0] - Y[1]);
@@ -381,7 +311,7 @@ static bool tri_snap(struct tri_geometry *g, int64_t *area)
 
 /* Make the area positive, then the edges, the box clipped to the buffer and the plane basis; false
  * if no pixel of the buffer can be covered. */
-static bool tri_finish(struct tri_geometry *g, int64_t area, bool first_provoking, int fb_width, int fb_height)
+bool tri_finish(struct tri_geometry *g, int64_t area, bool first_provoking, int fb_width, int fb_height)
 {
     int64_t *X = g->X, *Y = g->Y;
     if (area < 0) {
@@ -390,6 +320,8 @@ static bool tri_finish(struct tri_geometry *g, int64_t area, bool first_provokin
         const int a = first_provoking ? 1 : 0;
         const int b = a + 1;
         const struct vertex *tv = g->v[a]; g->v[a] = g->v[b]; g->v[b] = tv;
+        const float *tw = g->win[a]; g->win[a] = g->win[b]; g->win[b] = tw;
+        const float *tc = g->col[a]; g->col[a] = g->col[b]; g->col[b] = tc;
         int64_t t = X[a]; X[a] = X[b]; X[b] = t;
         t = Y[a]; Y[a] = Y[b]; Y[b] = t;
     }
@@ -427,10 +359,10 @@ static bool tri_finish(struct tri_geometry *g, int64_t area, bool first_provokin
         return false;
 
     /* Attribute planes from the float window positions. */
-    const struct vertex *const *v = g->v;
-    const float x0 = v[0]->win[0], y0 = v[0]->win[1];
-    const float dx01 = x0 - v[1]->win[0], dy01 = y0 - v[1]->win[1];
-    const float dx20 = v[2]->win[0] - x0, dy20 = v[2]->win[1] - y0;
+    const float *const *w = g->win;
+    const float x0 = w[0][0], y0 = w[0][1];
+    const float dx01 = x0 - w[1][0], dy01 = y0 - w[1][1];
+    const float dx20 = w[2][0] - x0, dy20 = w[2][1] - y0;
     const float ooa = 1.0f / (dx01 * dy20 - dy01 * dx20);
     const struct plane_basis basis = {
         x0, y0, dx01 * ooa, dy01 * ooa, dx20 * ooa, dy20 * ooa,
@@ -449,15 +381,16 @@ struct tri_job {
 
 /* The direct path (fragment_direct_rgba8_ok): a batch of runs goes to one kernel call, so a small
  * triangle pays the kernel's set-up once instead of once a row. */
-static void tri_direct_runs(void *data, const struct span_run *runs, int n)
+void tri_direct_runs(void *data, const struct span_run *runs, int n)
 {
-    const struct tri_job *t = data;
-    struct framebuffer *fb = &t->ctx->fb;
-    /* Deferred clears: the rows the runs are in (a row belongs to one worker, tri_job_worker). */
+    const struct tri_direct *t = data;
+    struct framebuffer *fb = t->fb;
+    /* Deferred clears: the rows the runs are in (a row belongs to one worker, tri_job_worker and
+     * triangle_bin.c's bands). */
     if (fb->pending_any)
         for (int r = 0; r < n; r++)
             framebuffer_resolve_row(fb, runs[r].y);
-    SPAN_DIRECT_KERNEL(t->g->px1 - t->g->px0 + 1)(&t->ts->dk, runs, n, fb->depth, fb->color, fb->width);
+    SPAN_DIRECT_KERNEL(t->box_width)(t->dk, runs, n, fb->depth, fb->color, fb->width);
 }
 
 /* The general path: each run through shade_run, with the shading thread's span. */
@@ -478,7 +411,8 @@ static void tri_general_runs(void *data, const struct span_run *runs, int n)
 static void tri_job_shade(const struct tri_job *t, struct span *sp, int64_t y0, int64_t y1)
 {
     if (t->ts->direct) {
-        tri_runs(t->g, y0, y1, tri_direct_runs, (void *)t);
+        struct tri_direct d = { &t->ctx->fb, &t->ts->dk, t->g->px1 - t->g->px0 + 1 };
+        tri_runs(t->g, y0, y1, tri_direct_runs, &d);
         return;
     }
     struct tri_general w = { t, sp };
@@ -506,18 +440,29 @@ static void tri_job_worker(void *arg, int worker, int workers, struct span *sp)
     }
 }
 
-/* The pool to spread a triangle over, or NULL to shade it on this thread: small triangles are not
- * worth a fork-join, and an active occlusion query counts into one shared total. */
-static struct raster_pool *tri_pool(struct gl_context *ctx, int64_t width, int64_t height)
+/* Whether a triangle's box is worth a fork-join of its own. */
+bool tri_splits(int64_t width, int64_t height)
 {
-    if (ctx->raster_threads < 2 || height <= TRI_BAND_ROWS || width * height < TRI_PARALLEL_MIN_PIXELS ||
-        ctx->queries.active)
-        return NULL;
+    return height > TRI_BAND_ROWS && width * height >= TRI_PARALLEL_MIN_PIXELS;
+}
+
+/* The context's pool, started on first use (NULL if it cannot be). */
+struct raster_pool *tri_pool_get(struct gl_context *ctx)
+{
     if (!ctx->raster_pool_tried) {
         ctx->raster_pool_tried = true;
         ctx->raster_pool = raster_pool_create(ctx->raster_threads);
     }
     return ctx->raster_pool;
+}
+
+/* The pool to spread a triangle over, or NULL to shade it on this thread: small triangles are not
+ * worth a fork-join, and an active occlusion query counts into one shared total. */
+static struct raster_pool *tri_pool(struct gl_context *ctx, int64_t width, int64_t height)
+{
+    if (ctx->raster_threads < 2 || !tri_splits(width, height) || ctx->queries.active)
+        return NULL;
+    return tri_pool_get(ctx);
 }
 
 void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const struct vertex *v1,
@@ -541,6 +486,8 @@ void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const stru
         g.v[1] = &offset_copy[1];
         g.v[2] = &offset_copy[2];
     }
+    for (int i = 0; i < 3; i++)
+        g.win[i] = g.v[i]->win;
     int64_t area;
     if (!tri_snap(&g, &area) || area == 0)
         return;
@@ -551,6 +498,18 @@ void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const stru
         if (cull == GL_FRONT_AND_BACK || (cull == GL_FRONT && front) || (cull == GL_BACK && !front))
             return;
     }
+    /* Two-sided lighting: a back-facing triangle reads its colours from the back slots. */
+    const bool flat = ctx->polygon.shade_model == GL_FLAT;
+    const int color_offset = (ctx->draw.two_sided && !front) ? VARY_BCOLOR0 - VARY_COLOR0 : 0;
+    for (int i = 0; i < 3; i++)
+        g.col[i] = g.v[i]->vary + VARY_COLOR0 + color_offset;
+    const bool direct = fragment_direct_rgba8_ok(ctx);
+    /* With several rasterizer threads a small direct-path triangle waits in the bin, to be set up and
+     * drawn with the others by all the threads (triangle_bin.h). */
+    if (direct && !any_offset && ctx->raster_threads > 1 &&
+        tri_bin_add(ctx, &g, area, provoking->vary + VARY_COLOR0 + color_offset, tri_varying_constant(ctx, flat, 0)))
+        return;
+    framebuffer_sync_draws(&ctx->fb);   /* the binned triangles come first */
     if (!tri_finish(&g, area, ctx->polygon.provoking_vertex == GL_FIRST_VERTEX_CONVENTION, ctx->fb.width,
                     ctx->fb.height))
         return;
@@ -562,12 +521,10 @@ void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const stru
     ts.offset = any_offset && !pipeline && !ctx->ops.raster_non_polygon &&
                 polygon_offset_setup(ctx, v[0], v[1], v[2], &ts.off);
 
-    /* Two-sided lighting: a back-facing triangle reads its colours from the back slots. */
-    const bool flat = ctx->polygon.shade_model == GL_FLAT;
-    const int color_offset = (ctx->draw.two_sided && !front) ? VARY_BCOLOR0 - VARY_COLOR0 : 0;
-    ts.direct = fragment_direct_rgba8_ok(ctx);
+    ts.direct = direct;
     if (ts.direct) {
-        tri_direct_setup(ctx, &ts, v, basis, provoking, color_offset, flat);
+        tri_direct_setup(ctx, &ts, &g, provoking->vary + VARY_COLOR0 + color_offset,
+                         tri_varying_constant(ctx, flat, 0));
     } else {
         ts.count = 0;
         for (int slot = 0; slot < VARY_COUNT; slot++)
@@ -624,6 +581,10 @@ bool raster_triangle_cover(int fb_width, int fb_height, const struct vertex *v0,
     g.v[0] = v0;
     g.v[1] = v1;
     g.v[2] = v2;
+    for (int i = 0; i < 3; i++) {
+        g.win[i] = g.v[i]->win;
+        g.col[i] = g.v[i]->vary;   /* not read */
+    }
     int64_t area;
     if (!tri_snap(&g, &area) || area == 0 || !tri_finish(&g, area, false, fb_width, fb_height))
         return false;
