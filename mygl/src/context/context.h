@@ -124,7 +124,7 @@ struct gl_context {
     int raster_threads;               /* MYGL_NUM_THREADS at creation (rasterize/raster_threads.h) */
     bool raster_pool_tried;           /* the pool is started at the first primitive that can use it */
     struct raster_pool *raster_pool;  /* NULL: rasterize on the calling thread only */
-    struct tri_bin *tri_bin;          /* binned direct-path triangles (rasterize/triangle.c), NULL until needed */
+    struct tri_bin *tri_bin;          /* binned direct-path triangles (rasterize/triangle_bin.c), NULL until needed */
     struct texture_state texture;     /* texture objects, units, environments, texgen (texture/) */
     struct fragops_state ops;         /* per-fragment operations and the pixel path */
     struct eval_state eval;           /* evaluators (eval/eval.h) */

@@ -54,7 +54,7 @@ struct framebuffer {
     bool pending_any;
     uint32_t pending_color;   /* the RGBA8 pixel the colour clear stores */
     uint32_t pending_depth;   /* the depth value the depth clear stores */
-    /* binned draws (rasterize/triangle.c): triangles kept to be drawn together, their rows split over the
+    /* binned draws (rasterize/triangle_bin.c): triangles kept to be drawn together, their rows split over the
      * rasterizer threads; while draws_pending, flush_draws(draws_owner, then) draws them */
     bool draws_pending;
     bool (*flush_draws)(void *owner, const struct fb_band_job *then);

@@ -195,19 +195,12 @@ static void present_done(void *arg)
 #endif
 }
 
-void present_flush(struct gl_context *ctx)
+/* The colour buffer to the user's buffer, after the binned triangles are drawn: by the threads that draw
+ * them when there are any, band by band (framebuffer_sync_draws_then), else here. */
+static void present_color(struct gl_context *ctx)
 {
-    immediate_flush(ctx);
     const struct osmesa_binding *b = &ctx->osmesa;
     struct framebuffer *fb = &ctx->fb;
-    if (!ctx->fb_needs_flush || !b->buffer || !fb->color) {
-        framebuffer_sync_draws(fb);
-        if (ctx->fb_needs_flush && b->depth_copy)
-            present_depth_copy(ctx);
-        ctx->fb_needs_flush = false;
-        return;
-    }
-    ctx->fb_needs_flush = false;
     struct present_job job;
     job.fb = fb;
     job.b = b;
@@ -222,13 +215,23 @@ void present_flush(struct gl_context *ctx)
     if (job.pending)
         for (int i = 0; i < PRESENT_CLEAR_ROW; i++)
             job.clear_row[i] = fb->pending_color;
-    /* With binned triangles to draw, the threads that draw them present their own rows. */
     const struct fb_band_job then = { present_band, present_done, &job };
     if (!framebuffer_sync_draws_then(fb, &then)) {
         for (int band = (fb->height - 1) / FB_BAND_ROWS; band >= 0; band--)
             present_band(&job, band);
         present_done(&job);
     }
-    if (b->depth_copy)
+}
+
+void present_flush(struct gl_context *ctx)
+{
+    immediate_flush(ctx);
+    const bool needed = ctx->fb_needs_flush;
+    ctx->fb_needs_flush = false;
+    if (needed && ctx->osmesa.buffer && ctx->fb.color)
+        present_color(ctx);
+    else
+        framebuffer_sync_draws(&ctx->fb);
+    if (needed && ctx->osmesa.depth_copy)
         present_depth_copy(ctx);
 }

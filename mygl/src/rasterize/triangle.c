@@ -270,15 +270,12 @@ static inline void tri_varying_plane(struct plane *p, const struct plane_basis *
                 v[2]->vary[src] * v[2]->win[3]);
 }
 
-/* The direct kernel's planes: z, 1/w (already in ts) and the four primary colour channels (g->col), the
- * same values the general setup gives those slots. */
+/* The direct kernel's planes and state (polygon offset as in ts). */
 static void tri_direct_setup(const struct gl_context *ctx, struct tri_shader *ts, const struct tri_geometry *g,
                              const float *provoking_color, bool constant)
 {
     struct span_direct *d = &ts->dk;
-    d->z = span_plane_of(&ts->z);
-    d->w = span_plane_of(&ts->w);
-    tri_direct_colors(d, g, constant, provoking_color);
+    tri_direct_planes(d, g, constant, provoking_color);
     d->offset = ts->offset;
     d->off = ts->offset ? ts->off : 0.0f;
     tri_direct_depth(d, ctx);
@@ -288,8 +285,6 @@ static bool is_front(const struct gl_context *ctx, bool ccw)
 {
     return (ctx->polygon.front_face == GL_CCW) == ccw;
 }
-
-
 
 /* The covered runs of rows y0..y1 of g, in batches of at most TRI_RUN_BATCH rows, to fn(data, runs, n). */
 static void tri_runs(const struct tri_geometry *g, int64_t y0, int64_t y1,
@@ -340,22 +335,7 @@ bool tri_finish(struct tri_geometry *g, int64_t area, bool first_provoking, int 
     }
 
     /* Pixel bounding box, clipped to the framebuffer. */
-    int64_t xmin = X[0], xmax = X[0], ymin = Y[0], ymax = Y[0];
-    for (int i = 1; i < 3; i++) {
-        if (X[i] < xmin) xmin = X[i];
-        if (X[i] > xmax) xmax = X[i];
-        if (Y[i] < ymin) ymin = Y[i];
-        if (Y[i] > ymax) ymax = Y[i];
-    }
-    g->px0 = floor_div(xmin, 256);
-    g->px1 = floor_div(xmax + 255, 256);
-    g->py0 = floor_div(ymin, 256);
-    g->py1 = floor_div(ymax + 255, 256);
-    if (g->px0 < 0) g->px0 = 0;
-    if (g->py0 < 0) g->py0 = 0;
-    if (g->px1 > fb_width - 1) g->px1 = fb_width - 1;
-    if (g->py1 > fb_height - 1) g->py1 = fb_height - 1;
-    if (g->px0 > g->px1 || g->py0 > g->py1)
+    if (!tri_pixel_box(X, Y, fb_width, fb_height, &g->px0, &g->px1, &g->py0, &g->py1))
         return false;
 
     /* Attribute planes from the float window positions. */
@@ -503,11 +483,13 @@ void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const stru
     const int color_offset = (ctx->draw.two_sided && !front) ? VARY_BCOLOR0 - VARY_COLOR0 : 0;
     for (int i = 0; i < 3; i++)
         g.col[i] = g.v[i]->vary + VARY_COLOR0 + color_offset;
+    const float *provoking_color = provoking->vary + VARY_COLOR0 + color_offset;
+    const bool constant_color = tri_varying_constant(ctx, flat, 0);
     const bool direct = fragment_direct_rgba8_ok(ctx);
     /* With several rasterizer threads a small direct-path triangle waits in the bin, to be set up and
      * drawn with the others by all the threads (triangle_bin.h). */
     if (direct && !any_offset && ctx->raster_threads > 1 &&
-        tri_bin_add(ctx, &g, area, provoking->vary + VARY_COLOR0 + color_offset, tri_varying_constant(ctx, flat, 0)))
+        tri_bin_add(ctx, &g, area, provoking_color, constant_color))
         return;
     framebuffer_sync_draws(&ctx->fb);   /* the binned triangles come first */
     if (!tri_finish(&g, area, ctx->polygon.provoking_vertex == GL_FIRST_VERTEX_CONVENTION, ctx->fb.width,
@@ -516,16 +498,15 @@ void raster_triangle(struct gl_context *ctx, const struct vertex *v0, const stru
     const struct vertex *const *v = g.v;
     const struct plane_basis *basis = &g.basis;
     struct tri_shader ts;
-    plane_setup(&ts.z, basis, v[0]->win[2], v[1]->win[2], v[2]->win[2]);
-    plane_setup(&ts.w, basis, v[0]->win[3], v[1]->win[3], v[2]->win[3]);
     ts.offset = any_offset && !pipeline && !ctx->ops.raster_non_polygon &&
                 polygon_offset_setup(ctx, v[0], v[1], v[2], &ts.off);
 
     ts.direct = direct;
     if (ts.direct) {
-        tri_direct_setup(ctx, &ts, &g, provoking->vary + VARY_COLOR0 + color_offset,
-                         tri_varying_constant(ctx, flat, 0));
+        tri_direct_setup(ctx, &ts, &g, provoking_color, constant_color);
     } else {
+        plane_setup(&ts.z, basis, v[0]->win[2], v[1]->win[2], v[2]->win[2]);
+        plane_setup(&ts.w, basis, v[0]->win[3], v[1]->win[3], v[2]->win[3]);
         ts.count = 0;
         for (int slot = 0; slot < VARY_COUNT; slot++)
             ts.index[slot] = -1;

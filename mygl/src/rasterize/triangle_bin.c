@@ -119,13 +119,8 @@ static void tri_bin_prepare(const struct framebuffer *fb, const struct tri_binne
     p->px1 = (int32_t)g.px1;
     p->py0 = (int32_t)g.py0;
     p->py1 = (int32_t)g.py1;
-    struct plane z, w;
-    plane_setup(&z, &g.basis, g.win[0][2], g.win[1][2], g.win[2][2]);
-    plane_setup(&w, &g.basis, g.win[0][3], g.win[1][3], g.win[2][3]);
     struct span_direct *dk = &p->dk;
-    dk->z = span_plane_of(&z);
-    dk->w = span_plane_of(&w);
-    tri_direct_colors(dk, &g, q->constant, q->col[0]);
+    tri_direct_planes(dk, &g, q->constant, q->col[0]);
     dk->offset = false;   /* polygon offset is never binned */
     dk->off = 0.0f;
     dk->depth = q->depth;
@@ -374,13 +369,10 @@ bool tri_bin_add(struct gl_context *ctx, const struct tri_geometry *g, int64_t a
                  bool constant)
 {
     struct framebuffer *fb = &ctx->fb;
-    /* the box tri_finish gives, clipped to the buffer: empty, nothing to draw */
+    /* the box tri_finish gives: empty, nothing to draw */
     const int64_t *X = g->X, *Y = g->Y;
-    const int64_t xmin = min64(X[0], min64(X[1], X[2])), xmax = max64(X[0], max64(X[1], X[2]));
-    const int64_t ymin = min64(Y[0], min64(Y[1], Y[2])), ymax = max64(Y[0], max64(Y[1], Y[2]));
-    const int64_t px0 = max64(0, floor_div(xmin, 256)), px1 = min64(fb->width - 1, floor_div(xmax + 255, 256));
-    const int64_t py0 = max64(0, floor_div(ymin, 256)), py1 = min64(fb->height - 1, floor_div(ymax + 255, 256));
-    if (px0 > px1 || py0 > py1)
+    int64_t px0, px1, py0, py1;
+    if (!tri_pixel_box(X, Y, fb->width, fb->height, &px0, &px1, &py0, &py1))
         return true;
     if (tri_splits(px1 - px0 + 1, py1 - py0 + 1) || fb->height > MYGL_MAX_VIEWPORT_DIM)
         return false;

@@ -86,14 +86,35 @@ static inline __attribute__((always_inline)) void tri_edge_runs(const struct edg
     }
 }
 
+/* The pixel box of snapped positions X, Y (1/256 pixel), clipped to a buffer of fb_width x fb_height;
+ * false when it is empty. */
+static inline bool tri_pixel_box(const int64_t X[3], const int64_t Y[3], int fb_width, int fb_height, int64_t *px0,
+                                 int64_t *px1, int64_t *py0, int64_t *py1)
+{
+    const int64_t xmin = min64(X[0], min64(X[1], X[2])), xmax = max64(X[0], max64(X[1], X[2]));
+    const int64_t ymin = min64(Y[0], min64(Y[1], Y[2])), ymax = max64(Y[0], max64(Y[1], Y[2]));
+    *px0 = max64(0, floor_div(xmin, 256));
+    *px1 = min64(fb_width - 1, floor_div(xmax + 255, 256));
+    *py0 = max64(0, floor_div(ymin, 256));
+    *py1 = min64(fb_height - 1, floor_div(ymax + 255, 256));
+    return *px0 <= *px1 && *py0 <= *py1;
+}
+
 /* Make the area positive (swapping two vertices as llvmpipe does), then the edges, the box clipped to
  * the buffer and the plane basis; false if no pixel of the buffer can be covered. */
 bool tri_finish(struct tri_geometry *g, int64_t area, bool first_provoking, int fb_width, int fb_height);
 
-/* The direct kernel's colour planes, premultiplied by 1/w (the arithmetic of tri_varying_plane), or the
- * constant colour `value`. */
-static inline void tri_direct_colors(struct span_direct *d, const struct tri_geometry *g, bool constant, const float *value)
+/* The direct kernel's planes: z and 1/w from g's window positions, and the four primary colour channels
+ * from g->col premultiplied by 1/w (the arithmetic of tri_varying_plane), or the constant colour `value`:
+ * the values the general setup gives those slots. */
+static inline void tri_direct_planes(struct span_direct *d, const struct tri_geometry *g, bool constant,
+                                     const float *value)
 {
+    struct plane z, w;
+    plane_setup(&z, &g->basis, g->win[0][2], g->win[1][2], g->win[2][2]);
+    plane_setup(&w, &g->basis, g->win[0][3], g->win[1][3], g->win[2][3]);
+    d->z = span_plane_of(&z);
+    d->w = span_plane_of(&w);
     for (int c = 0; c < 4; c++) {
         d->constant[c] = constant;
         if (constant) {
